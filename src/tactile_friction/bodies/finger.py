@@ -1,0 +1,144 @@
+r"""The fingerpad: macro area law, fingerprint ridges and stratum-corneum power law (Ch 3).
+
+The thesis index finger (Paper C Table 3, Thesis Ch 3.2.1): R0 = 11 mm, inkpad area exponent
+n = 0.36 (so alpha = 2/n - 3 = 2.56, Eq 3.2), E_eff(1 N) ~ 47 kPa, ridge density 1.680/mm,
+ridge half-width 175 um, stratum-corneum law E = C_i a^gamma with C_i = 5000 and
+gamma = -0.7 (SI: E ~ 79 MPa at a = 1 um).
+
+C0 is not printed. It follows from Eq 3.1-3.3: at F = 1 N the Hertz radius with
+E = E(1 N) is :math:`a_0 = (3R_0/(4E_{1N}))^{1/3}` (5.60 mm, A0 = 98.5 mm^2) and
+:math:`C_0 = E_{1N}/a_0^{\alpha}`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..skin.powerlaw import PowerLaw
+from ..units import InputError, as_si
+
+__all__ = ["FINGER_PRESETS", "Fingerpad", "finger_preset"]
+
+
+@dataclass(frozen=True)
+class Fingerpad:
+    """A fingerpad as a deformable sphere with fingerprint ridges.
+
+    Parameters
+    ----------
+    radius : float
+        Radius of curvature R0 of the undeformed fingerpad [m].
+    area_exponent : float
+        Exponent n of the measured law A0 ~ F^n [-] (inkpad method), in (0, 2/3 * 3/2).
+    modulus_at_1N : float
+        Effective modulus E*_0 at 1 N normal load [Pa].
+    ridge_density : float
+        Fingerprint ridge density eta [1/m].
+    ridge_half_width : float
+        Half-width a1 of a fingerprint ridge [m].
+    micro_coefficient : float
+        C_i of the stratum-corneum power law E = C_i a^gamma [Pa m^-gamma].
+    micro_exponent : float
+        gamma [-].
+    name, source : str
+    """
+
+    radius: float
+    area_exponent: float
+    modulus_at_1N: float
+    ridge_density: float
+    ridge_half_width: float
+    micro_coefficient: float
+    micro_exponent: float
+    name: str = "custom"
+    source: str = ""
+
+    def __post_init__(self):
+        checks = {"radius": "m", "modulus_at_1N": "Pa", "ridge_density": "1/m",
+                  "ridge_half_width": "m", "micro_coefficient": ""}
+        for key, unit in checks.items():
+            object.__setattr__(self, key, float(as_si(getattr(self, key), key, unit)))
+        object.__setattr__(self, "area_exponent", float(as_si(
+            self.area_exponent, "area_exponent", "", minimum=0.0, maximum=2.0)))
+        object.__setattr__(self, "micro_exponent", float(as_si(
+            self.micro_exponent, "micro_exponent", "", minimum=-3.0, maximum=3.0)))
+        if 2.0 * self.ridge_half_width * self.ridge_density > 1.0:
+            raise InputError(f"ridge_half_width = {self.ridge_half_width:g} m with ridge_density"
+                             f" = {self.ridge_density:g} 1/m gives a ridge area ratio 2 a1 eta ="
+                             f" {2 * self.ridge_half_width * self.ridge_density:g}: expected <= 1")
+
+    # -- macro scale, Eq 3.1-3.3 -------------------------------------------------------------
+    @property
+    def modulus_exponent(self) -> float:
+        """alpha = 2/n - 3 from the area exponent (Eq 3.2) [-]."""
+        return 2.0 / self.area_exponent - 3.0
+
+    @property
+    def contact_radius_at_1N(self) -> float:
+        """Hertz radius at 1 N with E = E(1 N): (3 R0 / (4 E_1N))^(1/3) [m]."""
+        return float(np.cbrt(0.75 * self.radius * 1.0 / self.modulus_at_1N))
+
+    @property
+    def macro_coefficient(self) -> float:
+        """C0 of E*_0 = C0 a0^alpha (Eq 3.1), derived from E(1 N) [Pa m^-alpha]."""
+        return self.modulus_at_1N / self.contact_radius_at_1N ** self.modulus_exponent
+
+    @property
+    def macro_law(self) -> PowerLaw:
+        """The macro power law of Eq 3.1."""
+        return PowerLaw(self.macro_coefficient, self.modulus_exponent, source=self.source)
+
+    @property
+    def area_constant(self) -> float:
+        """K0 of Eq 3.3 [m N^(-1/(3+alpha))]."""
+        return float((0.75 * self.radius / self.macro_coefficient)
+                     ** (1.0 / (3.0 + self.modulus_exponent)))
+
+    @property
+    def ridge_area_ratio(self) -> float:
+        """A1/A0 = 2 a1 eta (Eq 3.5 over Eq 3.2) [-]; 0.59 for the thesis finger."""
+        return 2.0 * self.ridge_half_width * self.ridge_density
+
+    @property
+    def micro_law(self) -> PowerLaw:
+        """Stratum-corneum power law E = C_i a^gamma (Paper C Sec 3.4)."""
+        return PowerLaw(self.micro_coefficient, self.micro_exponent, source=self.source)
+
+    def apparent_contact_area(self, normal_load):
+        r"""A0 = pi K0^2 F^(2/(3+alpha)), Eq 3.2 [m^2]."""
+        f = np.asarray(normal_load, dtype=float)
+        return np.pi * self.area_constant**2 * f ** (2.0 / (3.0 + self.modulus_exponent))
+
+    def apparent_contact_radius(self, normal_load):
+        """a0 = K0 F^(1/(3+alpha)) [m]."""
+        return np.sqrt(self.apparent_contact_area(normal_load) / np.pi)
+
+    def ridge_contact_area(self, normal_load):
+        r"""A1 = 2 pi eta a1 K0^2 F^(2/(3+alpha)), Eq 3.5 [m^2]."""
+        return self.ridge_area_ratio * self.apparent_contact_area(normal_load)
+
+    def modulus_at_load(self, normal_load):
+        """E*_0 = C0 a0^alpha at the apparent contact radius for ``normal_load`` [Pa]."""
+        return self.macro_coefficient * self.apparent_contact_radius(normal_load) ** \
+            self.modulus_exponent
+
+
+FINGER_PRESETS = {
+    "thesis-index": Fingerpad(
+        radius=11e-3, area_exponent=0.36, modulus_at_1N=47e3, ridge_density=1680.0,
+        ridge_half_width=175e-6, micro_coefficient=5000.0, micro_exponent=-0.7,
+        name="thesis-index",
+        source="Paper C Table 3 and Sec 4; Thesis Ch 3.2.1 (left index finger, male, 37-38 y); "
+               "C0 derived from n = 0.36 and E(1 N) = 47 kPa"),
+}
+
+
+def finger_preset(name: str) -> Fingerpad:
+    """A bundled fingerpad by name (``thesis-index``)."""
+    try:
+        return FINGER_PRESETS[name]
+    except KeyError:
+        raise InputError(f"finger = {name!r} is unknown: expected one of "
+                         f"{', '.join(FINGER_PRESETS)}") from None

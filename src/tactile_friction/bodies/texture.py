@@ -1,0 +1,71 @@
+"""Regular textures of spherically-tipped asperities (Thesis Table 4.1, Paper D Table 1)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..data import read_table
+from ..units import InputError, as_si
+
+__all__ = ["TEXTURE_PRESETS", "Texture", "texture_preset"]
+
+
+@dataclass(frozen=True)
+class Texture:
+    """Asperities with a spherical tip of radius R on a square grid of spacing lambda.
+
+    Attributes
+    ----------
+    tip_radius : float
+        R [m].
+    spacing : float
+        lambda [m].
+    asperity_height, saddle_height : float
+        Heights of the tips and of the saddle points between them [m]; NaN if unknown.
+    name, material, source : str
+    """
+
+    tip_radius: float
+    spacing: float
+    asperity_height: float = float("nan")
+    saddle_height: float = float("nan")
+    name: str = "custom"
+    material: str = ""
+    source: str = ""
+
+    def __post_init__(self):
+        object.__setattr__(self, "tip_radius", float(as_si(self.tip_radius, "tip_radius", "m")))
+        object.__setattr__(self, "spacing", float(as_si(self.spacing, "spacing", "m")))
+        for key in ("asperity_height", "saddle_height"):
+            object.__setattr__(self, key, float(as_si(getattr(self, key), key, "m",
+                                                      min_inclusive=True, allow_nan=True)))
+
+    @property
+    def saddle_depth(self) -> float:
+        """Asperity height above the saddle points, h_asp - h_saddle [m] (NaN if unknown)."""
+        return self.asperity_height - self.saddle_height
+
+    @property
+    def radius_over_spacing(self) -> float:
+        """Texture parameter R/lambda [-] (Paper D)."""
+        return self.tip_radius / self.spacing
+
+
+def _f(text: str) -> float:
+    return float(text) if text.strip() else float("nan")
+
+
+TEXTURE_PRESETS: dict[str, Texture] = {
+    row["name"]: Texture(_f(row["tip_radius"]), _f(row["spacing"]), _f(row["asperity_height"]),
+                         _f(row["saddle_height"]), row["name"], row["material"], row["source"])
+    for row in read_table("textures")
+}
+
+
+def texture_preset(name: str) -> Texture:
+    """A bundled texture by name (``R5-L50``, ``m3``, ``TPU2`` ...)."""
+    try:
+        return TEXTURE_PRESETS[name]
+    except KeyError:
+        raise InputError(f"texture = {name!r} is unknown: expected one of "
+                         f"{', '.join(TEXTURE_PRESETS)}") from None

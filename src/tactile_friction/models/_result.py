@@ -1,0 +1,69 @@
+"""Common machinery of model results: units in field metadata, validity, JSON export."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from ..validity import describe, is_valid
+
+__all__ = ["ResultMixin", "quantity_field"]
+
+
+def quantity_field(unit: str, doc: str = ""):
+    """A dataclass field whose metadata states its unit (pvlib style)."""
+    return dataclasses.field(metadata={"unit": unit, "doc": doc})
+
+
+def _jsonable(value):
+    arr = np.asarray(value)
+    if arr.dtype.kind in "fc":
+        if arr.ndim == 0:
+            v = float(arr)
+            return v if np.isfinite(v) else None
+        return [(_jsonable(v)) for v in arr.tolist()] if arr.ndim > 1 else \
+            [float(v) if np.isfinite(v) else None for v in arr.tolist()]
+    if arr.dtype.kind in "iub":
+        return arr.tolist()
+    return value
+
+
+class ResultMixin:
+    """Shared behaviour: ``valid``, ``warnings``, ``units()`` and ``to_dict()``."""
+
+    validity_flags: np.ndarray
+    inputs: dict
+
+    @property
+    def valid(self):
+        """True where no model assumption of severity 'invalid' is violated."""
+        return is_valid(self.validity_flags)
+
+    @property
+    def warnings(self):
+        """Reasons per result: a list of strings for a scalar result, nested lists for arrays."""
+        f = np.asarray(self.validity_flags)
+        if f.ndim == 0:
+            return describe(int(f))
+        return [describe(int(v)) for v in f.ravel()]
+
+    @classmethod
+    def units(cls) -> dict[str, str]:
+        """Unit of every numeric field."""
+        return {f.name: f.metadata["unit"] for f in dataclasses.fields(cls)
+                if "unit" in f.metadata}
+
+    def to_dict(self) -> dict:
+        """Plain-Python dictionary of every field, ``valid`` and ``warnings`` (SI values)."""
+        out = {}
+        for f in dataclasses.fields(self):
+            if f.name in ("validity_flags", "inputs"):
+                continue
+            out[f.name] = _jsonable(getattr(self, f.name))
+        v = self.valid
+        out["valid"] = bool(v) if np.ndim(v) == 0 else np.asarray(v).tolist()
+        out["warnings"] = self.warnings
+        out["inputs"] = {k: _jsonable(v) if not isinstance(v, str) else v
+                         for k, v in self.inputs.items()}
+        return out

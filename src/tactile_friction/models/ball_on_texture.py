@@ -1,0 +1,135 @@
+r"""Model system: a polypropylene ball on a regular texture (Paper C Sec 2, Eq 7-16, Table 1).
+
+Constant modulus (the PP ball against steel), Hertz macro contact of the ball, N = A0/lambda^2
+asperities (Eq 7), F_i = F/N (Eq 8), JKR per asperity (Eq 9-13), A_real = pi a_i^2 N (Eq 14),
+contact ratio and relative indentation in closed form (Eq 15-16) with F_app = N F_app,i.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..contact.hertz import hertz_contact_radius, reduced_modulus
+from ..contact.jkr import apparent_load, pull_off_force
+from ..units import check_array
+from ..validity import LIMITS, flag
+from ._result import ResultMixin, quantity_field
+
+__all__ = ["BALL_ON_DISK", "BallTextureResult", "ball_contact_ratio_closed_form",
+           "ball_on_texture", "ball_relative_indentation_closed_form"]
+
+#: Paper C Table 1: steel E1 = 210 GPa, nu1 = 0.3; PP E2 = 1.5 GPa, nu2 = 0.45; R0 = 3 mm;
+#: F = 0.1 N; W12 = 60 mN/m.
+BALL_ON_DISK = {"steel_modulus": 210e9, "steel_poisson": 0.3, "ball_modulus": 1.5e9,
+                "ball_poisson": 0.45, "ball_radius": 3e-3, "normal_load": 0.1,
+                "work_of_adhesion": 0.060, "source": "Paper C Table 1"}
+
+
+def ball_contact_ratio_closed_form(tip_radius, spacing, apparent_load_total,
+                                   apparent_contact_area, reduced_modulus):
+    r"""Paper C Eq 15: :math:`A_{real}/A_0 = \pi(3/(4E^*))^{2/3}(R/\lambda)^{2/3}(F_{app}/A_0)^{2/3}`."""
+    r = check_array(tip_radius, "tip_radius", "m")
+    lam = check_array(spacing, "spacing", "m")
+    e = check_array(reduced_modulus, "reduced_modulus", "Pa")
+    return (np.pi * (0.75 / e) ** (2 / 3) * (r / lam) ** (2 / 3)
+            * (np.asarray(apparent_load_total) / np.asarray(apparent_contact_area)) ** (2 / 3))
+
+
+def ball_relative_indentation_closed_form(tip_radius, spacing, apparent_load_total,
+                                          apparent_contact_area, reduced_modulus):
+    r"""Paper C Eq 16: :math:`a_i/R = (3/(4E^*))^{1/3}(\lambda/R)^{2/3}(F_{app}/A_0)^{1/3}`.
+
+    Follows from Eq 7, 8 and 12 with :math:`F_{app,i} = F_{app}\lambda^2/A_0`; Eq 15 is
+    :math:`N\pi a_i^2/A_0`. Both are checked against the step-by-step chain in the tests.
+    """
+    r = check_array(tip_radius, "tip_radius", "m")
+    lam = check_array(spacing, "spacing", "m")
+    e = check_array(reduced_modulus, "reduced_modulus", "Pa")
+    return ((0.75 / e) ** (1 / 3) * (lam / r) ** (2 / 3)
+            * (np.asarray(apparent_load_total) / np.asarray(apparent_contact_area)) ** (1 / 3))
+
+
+@dataclass(frozen=True)
+class BallTextureResult(ResultMixin):
+    """Result of :func:`ball_on_texture`."""
+
+    reduced_modulus: np.ndarray = quantity_field("Pa", "E*, Eq 6 (Table 1)")
+    apparent_contact_area: np.ndarray = quantity_field("m^2", "A0 = pi a0^2, Eq 4")
+    asperities_in_contact: np.ndarray = quantity_field("1", "N = A0/lambda^2, Eq 7")
+    asperity_load: np.ndarray = quantity_field("N", "F_i = F/N, Eq 8")
+    asperity_contact_radius: np.ndarray = quantity_field("m", "a_i, Eq 12")
+    asperity_indentation: np.ndarray = quantity_field("m", "delta_i, Eq 13")
+    real_contact_area: np.ndarray = quantity_field("m^2", "A_real = pi a_i^2 N, Eq 14")
+    contact_ratio: np.ndarray = quantity_field("1", "A_real/A0, Eq 15")
+    relative_indentation: np.ndarray = quantity_field("1", "a_i/R, Eq 16")
+    apparent_load: np.ndarray = quantity_field("N", "N F_app,i")
+    adhesion_friction_coefficient: np.ndarray = quantity_field("1", "tau A_real / F")
+    deformation_friction_coefficient: np.ndarray = quantity_field("1", "3/16 beta a_i/R")
+    friction_coefficient: np.ndarray = quantity_field("1", "two-term mu")
+    validity_flags: np.ndarray = quantity_field("1", "bit mask of validity.LIMITS")
+    inputs: dict = None  # type: ignore[assignment]
+
+
+def ball_on_texture(tip_radius, spacing, normal_load=0.1, *, ball_radius=3e-3,
+                    work_of_adhesion=0.060, shear_strength=0.0, loss_fraction=0.0,
+                    reduced_modulus_value=None) -> BallTextureResult:
+    """PP ball on a texture, Paper C Eq 7-16 (defaults: Table 1).
+
+    Parameters
+    ----------
+    tip_radius, spacing : array_like
+        R and lambda [m], > 0.
+    normal_load : array_like
+        F [N], > 0; 0.1 N (Table 1).
+    ball_radius : float
+        R0 [m]; 3 mm.
+    work_of_adhesion : array_like
+        W12 [N/m]; 60 mN/m.
+    shear_strength : array_like
+        tau [Pa] for the adhesion term (Paper C quotes 250-300 MPa); 0 by default.
+    loss_fraction : array_like
+        beta [-] for the deformation term; 0 by default.
+    reduced_modulus_value : float, optional
+        E* [Pa]; from Table 1 (steel on PP) by default.
+    """
+    r = check_array(tip_radius, "tip_radius", "m")
+    lam = check_array(spacing, "spacing", "m")
+    f = check_array(normal_load, "normal_load", "N")
+    if reduced_modulus_value is None:
+        e = reduced_modulus(BALL_ON_DISK["steel_modulus"], BALL_ON_DISK["steel_poisson"],
+                            BALL_ON_DISK["ball_modulus"], BALL_ON_DISK["ball_poisson"])
+    else:
+        e = check_array(reduced_modulus_value, "reduced_modulus_value", "Pa")
+    a0 = hertz_contact_radius(ball_radius, f, e)                 # Eq 4
+    area0 = np.pi * a0**2
+    n = area0 / lam**2                                           # Eq 7
+    f_i = f / n                                                  # Eq 8
+    f_app_i = apparent_load(f_i, pull_off_force(r, work_of_adhesion))   # Eq 9, 11
+    a_i = np.cbrt(0.75 * r * f_app_i / e)                        # Eq 12
+    delta_i = a_i**2 / (3 * r) * (1 + 2 * f_i / f_app_i)          # Eq 13
+    real = np.pi * a_i**2 * n                                    # Eq 14
+    ratio = real / area0                                         # Eq 15
+    rel = a_i / r                                                # Eq 16
+    tau = check_array(shear_strength, "shear_strength", "Pa", min_inclusive=True)
+    beta = check_array(loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0,
+                       min_inclusive=True)
+    mu_adh = tau * real / f
+    mu_def = 0.1875 * beta * rel
+    flags = flag("contact_ratio", ratio >= LIMITS["contact_ratio"].value)
+    flags |= flag("relative_indentation", rel >= LIMITS["relative_indentation"].value)
+    flags |= flag("hertz_accuracy", delta_i / r > LIMITS["hertz_accuracy"].value)
+    flags |= flag("spacing_below_tip_radius", lam <= r)
+    shape = ratio.shape
+    return BallTextureResult(
+        reduced_modulus=np.broadcast_to(e, shape), apparent_contact_area=np.broadcast_to(
+            area0, shape), asperities_in_contact=np.broadcast_to(n, shape),
+        asperity_load=np.broadcast_to(f_i, shape), asperity_contact_radius=a_i,
+        asperity_indentation=delta_i, real_contact_area=real, contact_ratio=ratio,
+        relative_indentation=rel, apparent_load=n * f_app_i,
+        adhesion_friction_coefficient=mu_adh, deformation_friction_coefficient=mu_def,
+        friction_coefficient=mu_adh + mu_def, validity_flags=flags,
+        inputs={"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
+                "ball_radius": ball_radius, "work_of_adhesion": work_of_adhesion,
+                "shear_strength": shear_strength, "loss_fraction": loss_fraction})

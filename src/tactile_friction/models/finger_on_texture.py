@@ -1,0 +1,232 @@
+r"""Fingerpad on a regular texture of spherically-tipped asperities (Thesis Ch 3, Paper C Sec 3).
+
+The chain, level by level (all vectorised; inputs broadcast together):
+
+1. macro: apparent contact area :math:`A_0 = \pi K_0^2 F^{2/(3+\alpha)}` (Eq 3.2-3.3);
+2. meso: fingerprint-ridge area :math:`A_1 = 2 a_1 \eta A_0` (Eq 3.5);
+3. number of asperities in contact :math:`N = A_1/\lambda^2` (Eq 3.6, Paper C Eq 22);
+4. per asperity: applied load :math:`F_i = F/N`, JKR adhesion force
+   :math:`F_{adh,i} = \tfrac32\pi R W_{12}` (Eq 2.23), apparent load :math:`F_{app,i}` (Eq 2.25);
+5. micro: stratum corneum :math:`E = C_i a^\gamma`, so
+   :math:`a_i = (3RF_{app,i}/(4C_i))^{1/(3+\gamma)}` (Paper C Eq 23), :math:`A_{real} = N\pi a_i^2`,
+   contact ratio :math:`A_{real}/A_0` (Eq 3.7, Paper C Eq 24), relative indentation
+   :math:`a_i/R` (Eq 3.8, Paper C Eq 25), indentation :math:`\delta_i` (Paper C Eq 13);
+6. friction :math:`F_\mu = \tau A_{real} + \tfrac{3}{16}\beta (a_i/R) F` (Eq 3.9).
+
+Reading of :math:`F_{app}` (MODEL_NOTES): in Eq 3.7-3.8 :math:`F_{app}` is the total apparent
+load :math:`N F_{app,i}`. Eq 3.9 multiplies the relative indentation by the applied load F; the
+option ``deformation_load="apparent"`` multiplies by the total apparent load instead
+(closer to Paper C's quoted deformation-friction range). Default: as printed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..bodies.finger import Fingerpad, finger_preset
+from ..contact.jkr import apparent_load, pull_off_force
+from ..friction import ConstantShear, ShearLaw
+from ..units import InputError, check_array
+from ..validity import LIMITS, flag
+from ._result import ResultMixin, quantity_field
+
+__all__ = ["FingerTextureResult", "contact_ratio_closed_form", "finger_on_texture",
+           "relative_indentation_closed_form"]
+
+
+def contact_ratio_closed_form(tip_radius, spacing, apparent_load_total, apparent_contact_area,
+                              ridge_half_width, ridge_density, micro_coefficient,
+                              micro_exponent):
+    r"""Contact ratio of the fingerpad on a texture, Eq 3.7 (Paper C Eq 24) [-].
+
+    .. math:: \frac{A_{real}}{A_0} = \pi(2a_1\eta)^{\frac{1+\gamma}{3+\gamma}}
+        \left(\frac{3}{4C_i}\right)^{\frac{2}{3+\gamma}} R^{\frac{2}{3+\gamma}}
+        \lambda^{\frac{-2(1+\gamma)}{3+\gamma}}\left(\frac{F_{app}}{A_0}\right)^{\frac{2}{3+\gamma}}
+
+    Parameters
+    ----------
+    tip_radius : array_like
+        R [m], > 0.
+    spacing : array_like
+        lambda [m], > 0.
+    apparent_load_total : array_like
+        Total apparent load F_app = N F_app,i [N], >= 0.
+    apparent_contact_area : array_like
+        A0 [m^2], > 0.
+    ridge_half_width, ridge_density : array_like
+        a1 [m] and eta [1/m].
+    micro_coefficient, micro_exponent : array_like
+        C_i [Pa m^-gamma] and gamma [-] of the stratum-corneum power law.
+    """
+    r = check_array(tip_radius, "tip_radius", "m")
+    lam = check_array(spacing, "spacing", "m")
+    g = np.asarray(micro_exponent, dtype=float)
+    k = 3.0 + g
+    return (np.pi * (2 * np.asarray(ridge_half_width) * np.asarray(ridge_density))
+            ** ((1 + g) / k)
+            * (3.0 / (4.0 * np.asarray(micro_coefficient))) ** (2 / k) * r ** (2 / k)
+            * lam ** (-2 * (1 + g) / k)
+            * (np.asarray(apparent_load_total) / np.asarray(apparent_contact_area)) ** (2 / k))
+
+
+def relative_indentation_closed_form(tip_radius, spacing, apparent_load_total,
+                                     apparent_contact_area, ridge_half_width, ridge_density,
+                                     micro_coefficient, micro_exponent):
+    r"""Relative indentation a_i/R of the asperities, Eq 3.8 (Paper C Eq 25) [-].
+
+    .. math:: \frac{a}{R} = (2a_1\eta)^{\frac{-1}{3+\gamma}}
+        \left(\frac{3}{4C_i}\right)^{\frac{1}{3+\gamma}} R^{\frac{-(2+\gamma)}{3+\gamma}}
+        \lambda^{\frac{2}{3+\gamma}}\left(\frac{F_{app}}{A_0}\right)^{\frac{1}{3+\gamma}}
+
+    Parameters as for :func:`contact_ratio_closed_form`.
+    """
+    r = check_array(tip_radius, "tip_radius", "m")
+    lam = check_array(spacing, "spacing", "m")
+    g = np.asarray(micro_exponent, dtype=float)
+    k = 3.0 + g
+    return ((2 * np.asarray(ridge_half_width) * np.asarray(ridge_density)) ** (-1 / k)
+            * (3.0 / (4.0 * np.asarray(micro_coefficient))) ** (1 / k)
+            * r ** (-(2 + g) / k) * lam ** (2 / k)
+            * (np.asarray(apparent_load_total) / np.asarray(apparent_contact_area)) ** (1 / k))
+
+
+@dataclass(frozen=True)
+class FingerTextureResult(ResultMixin):
+    """Result of :func:`finger_on_texture`; every field is an array broadcast over the inputs.
+
+    Field units are in ``FingerTextureResult.units()``; names match the JSON keys of
+    ``tactile predict``.
+    """
+
+    friction_coefficient: np.ndarray = quantity_field("1", "mu = F_mu / F (Eq 2.1, 3.9)")
+    adhesion_friction_coefficient: np.ndarray = quantity_field("1", "tau A_real / F")
+    deformation_friction_coefficient: np.ndarray = quantity_field(
+        "1", "3/16 beta (a_i/R) F_def / F")
+    friction_force: np.ndarray = quantity_field("N", "F_mu, Eq 3.9")
+    apparent_contact_area: np.ndarray = quantity_field("m^2", "A0, Eq 3.2")
+    ridge_contact_area: np.ndarray = quantity_field("m^2", "A1, Eq 3.5")
+    real_contact_area: np.ndarray = quantity_field("m^2", "A_real = N pi a_i^2")
+    contact_ratio: np.ndarray = quantity_field("1", "A_real / A0, Eq 3.7")
+    relative_indentation: np.ndarray = quantity_field("1", "a_i / R, Eq 3.8")
+    asperity_contact_radius: np.ndarray = quantity_field("m", "a_i, Paper C Eq 23")
+    asperity_indentation: np.ndarray = quantity_field("m", "delta_i, Paper C Eq 13")
+    asperity_modulus: np.ndarray = quantity_field("Pa", "E = C_i a_i^gamma")
+    asperities_in_contact: np.ndarray = quantity_field("1", "N = A1 / lambda^2, Eq 3.6")
+    adhesion_force: np.ndarray = quantity_field("N", "N F_adh,i, total (Eq 2.23)")
+    apparent_load: np.ndarray = quantity_field("N", "N F_app,i, total (Eq 2.25)")
+    shear_strength: np.ndarray = quantity_field("Pa", "tau used in the adhesion term")
+    validity_flags: np.ndarray = quantity_field("1", "bit mask of validity.LIMITS")
+    inputs: dict = None  # type: ignore[assignment]
+
+
+def finger_on_texture(tip_radius, spacing, normal_load, *, work_of_adhesion=0.020,
+                      shear_strength=None, shear_law: ShearLaw | None = None,
+                      loss_fraction=0.55, finger: Fingerpad | str = "thesis-index",
+                      deformation_load: str = "applied", asperity_height=np.nan,
+                      saddle_height=np.nan) -> FingerTextureResult:
+    r"""Coefficient of friction of a fingerpad on a regular texture (Eq 3.2-3.9, Paper C).
+
+    Parameters
+    ----------
+    tip_radius : array_like
+        Asperity tip radius R [m], > 0.
+    spacing : array_like
+        Asperity spacing lambda [m], > 0.
+    normal_load : array_like
+        Applied normal load F [N], > 0.
+    work_of_adhesion : array_like, optional
+        W12 [N/m], >= 0; 20 mN/m (Paper C Table 3, normal skin).
+    shear_strength : array_like, optional
+        Constant interfacial shear strength tau [Pa]; mutually exclusive with ``shear_law``.
+    shear_law : ShearLaw, optional
+        A shear-strength law (``tactile_friction.friction``). One of the two is required.
+    loss_fraction : array_like, optional
+        Viscoelastic loss fraction beta [-]; 0.55 (Thesis Ch 4.2).
+    finger : Fingerpad or str, optional
+        The fingerpad or a preset name; ``thesis-index`` by default.
+    deformation_load : {"applied", "apparent"}
+        Load multiplying the deformation term: F as printed in Eq 3.9 (default), or the total
+        apparent load N F_app,i.
+    asperity_height, saddle_height : array_like, optional
+        Heights of tips and saddle points [m], for the saddle-contact validity check.
+
+    Returns
+    -------
+    FingerTextureResult
+    """
+    fp = finger_preset(finger) if isinstance(finger, str) else finger
+    r = check_array(tip_radius, "tip_radius", "m")
+    lam = check_array(spacing, "spacing", "m")
+    f = check_array(normal_load, "normal_load", "N")
+    w = check_array(work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
+    beta = check_array(loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0,
+                       min_inclusive=True)
+    if (shear_strength is None) == (shear_law is None):
+        raise InputError("give exactly one of shear_strength [Pa] and shear_law")
+    law = shear_law if shear_law is not None else None
+    if deformation_load not in ("applied", "apparent"):
+        raise InputError(f"deformation_load = {deformation_load!r} is unknown: expected "
+                         f"'applied' or 'apparent'")
+
+    alpha = fp.modulus_exponent
+    gamma = fp.micro_exponent
+    a0_area = np.pi * fp.area_constant**2 * f ** (2.0 / (3.0 + alpha))         # Eq 3.2
+    a1_area = fp.ridge_area_ratio * a0_area                                      # Eq 3.5
+    n = a1_area / lam**2                                                         # Eq 3.6
+    f_i = f / n
+    f_adh_i = pull_off_force(r, w)                                               # Eq 2.23
+    f_app_i = apparent_load(f_i, f_adh_i)                                        # Eq 2.25
+    a_i = (0.75 * r * f_app_i / fp.micro_coefficient) ** (1.0 / (3.0 + gamma))  # Paper C Eq 23
+    real_area = n * np.pi * a_i**2
+    rel = a_i / r
+    ratio = real_area / a0_area
+    delta_i = a_i**2 / (3.0 * r) * (1.0 + 2.0 * f_i / f_app_i)                    # Paper C Eq 13
+    f_app = n * f_app_i
+    if law is None:
+        tau = check_array(shear_strength, "shear_strength", "Pa", min_inclusive=True)
+        tau = np.broadcast_to(tau, np.broadcast_shapes(np.shape(tau), real_area.shape))
+    else:
+        tau = law.shear_strength(real_area, f)
+    f_adh_fr = tau * real_area                                                   # Eq 2.3
+    f_def = 0.1875 * beta * rel * (f if deformation_load == "applied" else f_app)  # Eq 2.4
+    f_mu = f_adh_fr + f_def                                                      # Eq 3.9
+
+    flags = flag("contact_ratio", ratio >= LIMITS["contact_ratio"].value)
+    flags |= flag("relative_indentation", rel >= LIMITS["relative_indentation"].value)
+    flags |= flag("hertz_accuracy", delta_i / r > LIMITS["hertz_accuracy"].value)
+    flags |= flag("spacing_below_tip_radius", lam <= r)
+    flags |= flag("spacing_above_ridge_width", lam >= 2.0 * fp.ridge_half_width)
+    depth = np.asarray(asperity_height, dtype=float) - np.asarray(saddle_height, dtype=float)
+    with np.errstate(invalid="ignore"):
+        flags |= flag("saddle_contact", delta_i >= depth)
+
+    inputs = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
+              "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
+              "finger": fp.name, "deformation_load": deformation_load,
+              "shear_law": "constant" if law is None else law.name}
+    if law is None:
+        inputs["shear_strength"] = shear_strength
+    else:
+        inputs.update(law.parameters())
+    return FingerTextureResult(
+        friction_coefficient=f_mu / f,
+        adhesion_friction_coefficient=f_adh_fr / f,
+        deformation_friction_coefficient=f_def / f,
+        friction_force=f_mu,
+        apparent_contact_area=np.broadcast_to(a0_area, ratio.shape),
+        ridge_contact_area=np.broadcast_to(a1_area, ratio.shape),
+        real_contact_area=real_area,
+        contact_ratio=ratio,
+        relative_indentation=rel,
+        asperity_contact_radius=a_i,
+        asperity_indentation=delta_i,
+        asperity_modulus=fp.micro_coefficient * a_i**gamma,
+        asperities_in_contact=np.broadcast_to(n, ratio.shape),
+        adhesion_force=np.broadcast_to(n * f_adh_i, ratio.shape),
+        apparent_load=f_app,
+        shear_strength=np.broadcast_to(tau, ratio.shape),
+        validity_flags=flags,
+        inputs=inputs,
+    )

@@ -1,0 +1,136 @@
+r"""Local power laws of the effective modulus, :math:`E^* = C a^x`, and their closed-form contact.
+
+Thesis Eq 2.11-2.13 (macro scale, :math:`E_0^* = C_0 a_0^\alpha`), Eq 2.19 (meso scale,
+:math:`E_i^* = C_i a_i^\beta`), Eq 3.1-3.3 (fingerpad) and Paper C Eq 17-19 and 23 (stratum
+corneum, :math:`E = C_i a^\gamma`). With a power-law modulus the Hertz relation
+:math:`a^3 E^*(a) = 3RF/4` has the closed form :math:`a^{3+x} = 3RF/(4C)` (Eq 2.12-2.13), so
+:math:`a = K F^{1/(3+x)}` and :math:`A = \pi K^2 F^{2/(3+x)}` with
+:math:`K = (3R/(4C))^{1/(3+x)}`.
+
+Units: C is in SI, Pa m^-x. The thesis's Ch 2.3 constants (C0 = 1e5, Ci = 6) are not SI; see
+:data:`THESIS_CH23_FOREARM` and docs/errata.md.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..units import InputError, check_array
+
+__all__ = ["PowerLaw", "power_law_area_constant", "power_law_contact_radius", "fit_power_law"]
+
+
+def power_law_area_constant(radius, coefficient, exponent):
+    r"""The constant K of Eq 2.13 / 3.3 / Paper C Eq 19: :math:`K = (3R/(4C))^{1/(3+x)}`.
+
+    Parameters
+    ----------
+    radius : array_like
+        Sphere radius R [m], > 0.
+    coefficient : array_like
+        Power-law coefficient C [Pa m^-x], > 0.
+    exponent : array_like
+        Power-law exponent x [-], > -3.
+
+    Returns
+    -------
+    numpy.ndarray
+        K [m N^(-1/(3+x))].
+    """
+    r = check_array(radius, "radius", "m")
+    c = check_array(coefficient, "coefficient", "Pa m^-x")
+    x = check_array(exponent, "exponent", "", minimum=-3.0)
+    return (0.75 * r / c) ** (1.0 / (3.0 + x))
+
+
+def power_law_contact_radius(radius, normal_load, coefficient, exponent):
+    r"""Contact radius with :math:`E^* = C a^x`, Eq 2.12-2.13: :math:`a = (3RF/(4C))^{1/(3+x)}` [m].
+
+    Parameters
+    ----------
+    radius : array_like
+        Sphere radius R [m], > 0.
+    normal_load : array_like
+        Normal load F [N], >= 0.
+    coefficient : array_like
+        C [Pa m^-x], > 0.
+    exponent : array_like
+        x [-], > -3.
+    """
+    f = check_array(normal_load, "normal_load", "N", min_inclusive=True)
+    x = np.asarray(exponent, dtype=float)
+    return power_law_area_constant(radius, coefficient, exponent) * f ** (1.0 / (3.0 + x))
+
+
+@dataclass(frozen=True)
+class PowerLaw:
+    """A local power law :math:`E^* = C a^x` of the effective modulus.
+
+    Attributes
+    ----------
+    coefficient : float
+        C [Pa m^-x] (SI).
+    exponent : float
+        x [-].
+    length_scale_min, length_scale_max : float
+        Range of length scales [m] the law was fitted over or is meant for (NaN if unknown).
+    source : str
+        Where the law comes from (a fit of a layered curve, or a thesis table).
+    """
+
+    coefficient: float
+    exponent: float
+    length_scale_min: float = float("nan")
+    length_scale_max: float = float("nan")
+    source: str = ""
+
+    def __post_init__(self):
+        check_array(self.coefficient, "coefficient", "Pa m^-x", allow_nan=False)
+        check_array(self.exponent, "exponent", "", minimum=-3.0, allow_nan=False)
+
+    def modulus(self, length_scale):
+        """E*(a) = C a^x [Pa] (Eq 2.11 / 2.19 / 3.1)."""
+        a = check_array(length_scale, "length_scale", "m")
+        return self.coefficient * a**self.exponent
+
+    def area_constant(self, radius):
+        """K of Eq 2.13 for a sphere of ``radius`` [m]."""
+        return power_law_area_constant(radius, self.coefficient, self.exponent)
+
+    def contact_radius(self, radius, normal_load):
+        """Closed-form contact radius a = K F^(1/(3+x)) [m] (Eq 2.12)."""
+        return power_law_contact_radius(radius, normal_load, self.coefficient, self.exponent)
+
+    def contact_area(self, radius, normal_load):
+        """Contact area A = pi K^2 F^(2/(3+x)) [m^2] (Eq 2.12 / 3.2)."""
+        return np.pi * self.contact_radius(radius, normal_load) ** 2
+
+    def covers(self, length_scale):
+        """True where ``length_scale`` lies within the fitted range (always True if unknown)."""
+        a = np.asarray(length_scale, dtype=float)
+        if np.isnan(self.length_scale_min):
+            return np.ones(a.shape, dtype=bool)
+        tol = 1e-9
+        return (a >= self.length_scale_min * (1 - tol)) & (a <= self.length_scale_max * (1 + tol))
+
+
+def fit_power_law(length_scale, modulus, *, source: str = "") -> PowerLaw:
+    """Least-squares fit of ln E = ln C + x ln a (a straight line in log-log axes).
+
+    Parameters
+    ----------
+    length_scale : array_like
+        Length scales a [m], > 0, at least two distinct values.
+    modulus : array_like
+        Moduli E [Pa] at those scales, > 0.
+    source : str
+        Provenance text stored in the result.
+    """
+    a = check_array(length_scale, "length_scale", "m", allow_nan=False).ravel()
+    e = check_array(modulus, "modulus", "Pa", allow_nan=False).ravel()
+    if a.size < 2 or np.ptp(a) == 0:
+        raise InputError("fit_power_law needs at least two distinct length scales")
+    x, lnc = np.polyfit(np.log(a), np.log(e), 1)
+    return PowerLaw(float(np.exp(lnc)), float(x), float(a.min()), float(a.max()), source)

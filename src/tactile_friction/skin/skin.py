@@ -1,0 +1,187 @@
+"""The layered skin object: E*_eff(a), local power laws and contact on layered skin."""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..data import read_table
+from ..units import InputError, as_si
+from ..validity import LIMITS, describe, flag, is_valid
+from .layered import layered_contact, layered_effective_modulus, layered_local_exponent
+from .powerlaw import PowerLaw, fit_power_law
+
+__all__ = ["LayeredSkin", "SkinContact", "SKIN_PRESETS", "skin_preset"]
+
+
+@dataclass(frozen=True)
+class SkinContact:
+    """Sphere on layered skin (Paper B Fig 8). Arrays broadcast over radius and load.
+
+    Attributes
+    ----------
+    contact_radius : numpy.ndarray
+        a [m].
+    indentation : numpy.ndarray
+        delta = a^2/R [m].
+    effective_modulus : numpy.ndarray
+        E*_eff(a) [Pa].
+    validity_flags : numpy.ndarray
+        Bit mask of :data:`tactile_friction.validity.LIMITS`.
+    """
+
+    contact_radius: np.ndarray
+    indentation: np.ndarray
+    effective_modulus: np.ndarray
+    relative_indentation: np.ndarray
+    validity_flags: np.ndarray
+
+    @property
+    def valid(self):
+        """True where no model assumption is violated."""
+        return is_valid(self.validity_flags)
+
+    @property
+    def warnings(self):
+        """Reasons per result (a list for a scalar result, nested lists for arrays)."""
+        f = np.asarray(self.validity_flags)
+        if f.ndim == 0:
+            return describe(int(f))
+        return [describe(int(v)) for v in f.ravel()]
+
+
+@dataclass(frozen=True)
+class LayeredSkin:
+    """Skin as layers on a substrate, with E*_eff(a) of Eq 2.9-2.10.
+
+    Parameters
+    ----------
+    thicknesses : tuple of float
+        Layer thicknesses t_i from the surface down [m].
+    moduli : tuple of float
+        Reduced moduli E*_i of those layers [Pa].
+    substrate_modulus : float
+        Reduced modulus E*_n of the tissue below [Pa].
+    layer_names : tuple of str
+        Names of the layers (and last the substrate), for display.
+    name, source : str
+        Preset name and provenance.
+    modulus_ranges, thickness_ranges : tuple of (min, max)
+        Literature ranges per layer (substrate last for moduli); NaN where none is given.
+        Used by :meth:`modulus_band`.
+    """
+
+    thicknesses: tuple[float, ...]
+    moduli: tuple[float, ...]
+    substrate_modulus: float
+    layer_names: tuple[str, ...] = ()
+    name: str = "custom"
+    source: str = ""
+    modulus_ranges: tuple[tuple[float, float], ...] = field(default=(), repr=False)
+    thickness_ranges: tuple[tuple[float, float], ...] = field(default=(), repr=False)
+
+    def __post_init__(self):
+        t = [as_si(v, f"thicknesses[{i}]", "m") for i, v in enumerate(self.thicknesses)]
+        e = [as_si(v, f"moduli[{i}]", "Pa") for i, v in enumerate(self.moduli)]
+        if len(t) != len(e) or not t:
+            raise InputError(f"thicknesses and moduli need one value per layer "
+                             f"(got {len(t)} and {len(e)})")
+        object.__setattr__(self, "thicknesses", tuple(float(v) for v in t))
+        object.__setattr__(self, "moduli", tuple(float(v) for v in e))
+        object.__setattr__(self, "substrate_modulus",
+                           float(as_si(self.substrate_modulus, "substrate_modulus", "Pa")))
+
+    # -- Eq 2.9-2.10 --------------------------------------------------------------------
+    def effective_modulus(self, length_scale):
+        """E*_eff(a) [Pa], Eq 2.9-2.10."""
+        return layered_effective_modulus(length_scale, self.thicknesses, self.moduli,
+                                         self.substrate_modulus)
+
+    def local_exponent(self, length_scale):
+        """d ln E*_eff / d ln a [-] at ``length_scale``."""
+        return layered_local_exponent(length_scale, self.thicknesses, self.moduli,
+                                      self.substrate_modulus)
+
+    def power_law(self, length_scale_min, length_scale_max, points: int = 41) -> PowerLaw:
+        """Power law C a^x fitted to E*_eff over [min, max] (log-spaced points, log-log fit)."""
+        lo = as_si(length_scale_min, "length_scale_min", "m")
+        hi = as_si(length_scale_max, "length_scale_max", "m")
+        if not hi > lo:
+            raise InputError(f"length_scale_max = {hi:g} m must exceed length_scale_min = "
+                             f"{lo:g} m")
+        a = np.geomspace(lo, hi, points)
+        return fit_power_law(a, self.effective_modulus(a),
+                             source=f"fit of E*_eff ({self.name}) over {lo:.3g}-{hi:.3g} m")
+
+    def contact(self, radius, normal_load) -> SkinContact:
+        """Sphere of ``radius`` [m] at ``normal_load`` [N] on this skin (Paper B Fig 8)."""
+        r = as_si(radius, "radius", "m")
+        f = as_si(normal_load, "normal_load", "N", min_inclusive=True)
+        a, d, e = layered_contact(r, f, self.thicknesses, self.moduli, self.substrate_modulus)
+        rel = a / r
+        flags = flag("hertz_accuracy", d / r > LIMITS["hertz_accuracy"].value)
+        flags |= flag("relative_indentation", rel >= LIMITS["relative_indentation"].value)
+        return SkinContact(a, d, e, rel, flags)
+
+    def modulus_band(self, length_scale):
+        """Envelope (min, max) of E*_eff(a) over every combination of the range extremes [Pa].
+
+        The ranges are those of :attr:`modulus_ranges` and :attr:`thickness_ranges` (Paper B
+        Table 2); each parameter with a range is set to its minimum or its maximum, all 2^k
+        combinations are evaluated (vectorised) and the envelope is returned.
+        """
+        a = np.asarray(length_scale, dtype=float)
+        options = []
+        for i, e in enumerate(self.moduli + (self.substrate_modulus,)):
+            rng = self.modulus_ranges[i] if i < len(self.modulus_ranges) else (np.nan, np.nan)
+            options.append([e] if np.isnan(rng[0]) else [rng[0], rng[1]])
+        for i, t in enumerate(self.thicknesses):
+            rng = self.thickness_ranges[i] if i < len(self.thickness_ranges) else (np.nan, np.nan)
+            options.append([t] if np.isnan(rng[0]) else [rng[0], rng[1]])
+        n = len(self.moduli)
+        low = np.full(a.shape, np.inf)
+        high = np.full(a.shape, -np.inf)
+        for combo in itertools.product(*options):
+            e = layered_effective_modulus(a, combo[n + 1:], combo[:n], combo[n])
+            low = np.minimum(low, e)
+            high = np.maximum(high, e)
+        return low, high
+
+
+def _float(text: str) -> float:
+    return float(text) if text.strip() else float("nan")
+
+
+def _load_presets() -> dict[str, LayeredSkin]:
+    rows = read_table("skin_layers")
+    presets: dict[str, LayeredSkin] = {}
+    for name in dict.fromkeys(r["preset"] for r in rows):
+        layer_rows = sorted((r for r in rows if r["preset"] == name), key=lambda r: int(r["index"]))
+        layers, substrate = layer_rows[:-1], layer_rows[-1]
+        presets[name] = LayeredSkin(
+            thicknesses=tuple(_float(r["thickness"]) for r in layers),
+            moduli=tuple(_float(r["modulus"]) for r in layers),
+            substrate_modulus=_float(substrate["modulus"]),
+            layer_names=tuple(r["layer"] for r in layer_rows),
+            name=name,
+            source="; ".join(dict.fromkeys(r["source"] for r in layer_rows)),
+            modulus_ranges=tuple((_float(r["modulus_min"]), _float(r["modulus_max"]))
+                                 for r in layer_rows),
+            thickness_ranges=tuple((_float(r["thickness_min"]), _float(r["thickness_max"]))
+                                   for r in layers),
+        )
+    return presets
+
+
+SKIN_PRESETS: dict[str, LayeredSkin] = _load_presets()
+
+
+def skin_preset(name: str) -> LayeredSkin:
+    """A bundled layered-skin preset by name (``forearm-dry``, ``forearm-wet``)."""
+    try:
+        return SKIN_PRESETS[name]
+    except KeyError:
+        raise InputError(f"skin_preset = {name!r} is unknown: expected one of "
+                         f"{', '.join(sorted(SKIN_PRESETS))}") from None

@@ -1,0 +1,220 @@
+"""Units at the boundaries and checked numeric input.
+
+Inside the package every quantity is a float or a numpy array in SI units. At the boundaries
+(the command line, the Python API, the small objects) a value may also be a :mod:`pint`
+quantity or a text with its unit (``"5 um"``, ``"20mN/m"``, ``"1N"``); :func:`as_si` converts
+it and checks it, and raises :class:`InputError` naming the parameter, the value and the valid
+range when it is unusable.
+
+NaN policy (documented in ``docs/nomenclature.md``): the pure functions of the physics modules
+let NaN through so that an array with missing entries gives NaN in those places (as pvlib
+does); the objects, the model chains and the command line reject NaN with an error.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+
+__all__ = ["InputError", "as_si", "check_array", "format_range", "parse_range", "ureg"]
+
+
+class InputError(ValueError):
+    """An input that cannot be used: wrong unit, out of range, NaN, unknown name."""
+
+
+@lru_cache(maxsize=1)
+def _registry():
+    import pint
+
+    reg = pint.UnitRegistry()
+    return reg
+
+
+def ureg():
+    """The package's pint unit registry (created on first use)."""
+    return _registry()
+
+
+def format_range(minimum: float | None, maximum: float | None, unit: str,
+                 min_inclusive: bool = False, max_inclusive: bool = True) -> str:
+    """Human-readable text of a valid range, e.g. ``> 0 m`` or ``0 to 1``."""
+    u = f" {unit}" if unit and unit != "1" else ""
+    if minimum is not None and maximum is not None:
+        lo = ">=" if min_inclusive else ">"
+        hi = "<=" if max_inclusive else "<"
+        return f"{lo} {minimum:g}{u} and {hi} {maximum:g}{u}"
+    if minimum is not None:
+        return f"{'>=' if min_inclusive else '>'} {minimum:g}{u} (finite)"
+    if maximum is not None:
+        return f"{'<=' if max_inclusive else '<'} {maximum:g}{u}"
+    return "a finite number"
+
+
+def check_array(x: Any, name: str, unit: str = "", *, minimum: float | None = 0.0,
+                maximum: float | None = None, min_inclusive: bool = False,
+                max_inclusive: bool = True, allow_nan: bool = True) -> np.ndarray:
+    """Return ``x`` as a float array after checking its range.
+
+    Used by the pure physics functions: NaN passes through when ``allow_nan`` (it yields NaN
+    results); infinities and finite values outside the range raise :class:`InputError`.
+    """
+    arr = np.asarray(x, dtype=float)
+    nan = np.isnan(arr)
+    if nan.any() and not allow_nan:
+        raise InputError(f"{name} = nan is not a number: expected "
+                         f"{format_range(minimum, maximum, unit, min_inclusive, max_inclusive)}")
+    bad = np.isinf(arr)
+    if minimum is not None:
+        bad |= (arr < minimum) if min_inclusive else (arr <= minimum)
+    if maximum is not None:
+        bad |= (arr > maximum) if max_inclusive else (arr >= maximum)
+    bad &= ~nan
+    if bad.any():
+        value = arr[bad].flat[0] if arr.ndim else float(arr)
+        u = f" {unit}" if unit and unit != "1" else ""
+        raise InputError(f"{name} = {value:g}{u} is out of range: expected "
+                         f"{format_range(minimum, maximum, unit, min_inclusive, max_inclusive)}")
+    return arr
+
+
+def _parse_text(text: str, name: str, unit: str):
+    reg = ureg()
+    s = text.strip()
+    try:
+        float(s)
+        bare = True
+    except ValueError:
+        bare = False
+    if bare and unit not in ("", "1"):
+        raise InputError(f"{name} = {text!r} has no unit: give a quantity such as "
+                         f"'{s} {_example_unit(unit)}' (expected a {_dimension_name(unit)})")
+    if bare:
+        return float(s)
+    try:
+        q = reg.Quantity(s.replace("µ", "u").replace("μ", "u"))
+    except Exception as exc:  # pint raises several exception types for bad text
+        raise InputError(f"{name} = {text!r} is not a quantity with a unit "
+                         f"(expected a {_dimension_name(unit)}, e.g. '{_example(unit)}')") from exc
+    return q
+
+
+_EXAMPLES = {"m": "5 um", "N": "1 N", "Pa": "47 kPa", "N/m": "20 mN/m", "m/s": "10 mm/s",
+             "Pa*s": "0.17 Pa*s", "kg/m^3": "900 kg/m^3", "kg/m^2": "1.5e-8 kg/m^2",
+             "1/m": "1.68 /mm", "1/m^2": "11.7 /mm^2", "s": "1 s", "m^2": "60 mm^2",
+             "N/m^(1/2)": "1 N/m^(1/2)"}
+_NAMES = {"m": "length", "N": "force", "Pa": "pressure or modulus", "N/m": "surface energy",
+          "m/s": "velocity", "1/m": "line density", "1/m^2": "areal density", "s": "time",
+          "m^2": "area"}
+
+
+def _example(unit: str) -> str:
+    return _EXAMPLES.get(unit, f"1 {unit}")
+
+
+def _example_unit(unit: str) -> str:
+    return _example(unit).split(" ", 1)[1] if " " in _example(unit) else unit
+
+
+def _dimension_name(unit: str) -> str:
+    return f"{_NAMES.get(unit, 'quantity')} in units convertible to {unit}"
+
+
+def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
+          maximum: float | None = None, min_inclusive: bool = False,
+          max_inclusive: bool = True, allow_nan: bool = False) -> np.ndarray | float:
+    """Convert a boundary input to SI and check it.
+
+    Parameters
+    ----------
+    value : float, array, str or pint.Quantity
+        A number or array is taken as already in SI ``unit``; text must carry its unit
+        (``"5 um"``) unless ``unit`` is dimensionless; a pint quantity is converted.
+    name : str
+        Parameter name used in error messages (``tip_radius``).
+    unit : str
+        SI unit of the result (``"m"``, ``"N"``, ``"N/m"``, ``"Pa"``, ``""`` for none).
+    minimum, maximum : float or None
+        Valid range in SI (exclusive minimum by default: quantities are positive).
+    allow_nan : bool
+        Objects and chains reject NaN (default); pass True to let it through.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value in SI: a float for scalar input, an array otherwise.
+    """
+    original = value
+    if isinstance(value, str):
+        value = _parse_text(value, name, unit)
+    if hasattr(value, "units") and hasattr(value, "magnitude"):
+        target = unit if unit not in ("",) else "dimensionless"
+        try:
+            value = value.to(target).magnitude
+        except Exception as exc:
+            raise InputError(
+                f"{name} = {original!s} has the wrong dimension: expected a "
+                f"{_dimension_name(unit)} (e.g. '{_example(unit)}')") from exc
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{name} = {original!r} is not a number") from exc
+    try:
+        arr = check_array(arr, name, unit, minimum=minimum, maximum=maximum,
+                          min_inclusive=min_inclusive, max_inclusive=max_inclusive,
+                          allow_nan=allow_nan)
+    except InputError as exc:
+        if isinstance(original, str):
+            msg = str(exc).split(" is ", 1)[1] if " is " in str(exc) else str(exc)
+            raise InputError(f"{name} = {original!r} is {msg}") from None
+        raise
+    if arr.ndim == 0:
+        return float(arr)
+    return arr
+
+
+def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
+                log: bool | None = None) -> np.ndarray:
+    """Parse ``START:STOP[:COUNT]`` (each with its unit) into an array of SI values.
+
+    Log spacing is used when ``log`` is True, or when ``log`` is None and STOP/START >= 100
+    (quantities spanning decades); ``START:STOP:COUNT:lin`` or ``:log`` forces the spacing.
+    """
+    parts = [p.strip() for p in text.split(":")]
+    if len(parts) < 2 or len(parts) > 4:
+        raise InputError(f"{name} = {text!r} is not a range: expected START:STOP[:COUNT], "
+                         f"e.g. '0.01N:2N:20'")
+    start = as_si(parts[0], f"{name} start", unit)
+    stop = as_si(parts[1], f"{name} stop", unit)
+    count = default_count
+    if len(parts) >= 3 and parts[2]:
+        try:
+            count = int(parts[2])
+        except ValueError:
+            raise InputError(f"{name} = {text!r}: COUNT {parts[2]!r} is not a whole number "
+                             f"(expected an integer >= 2)") from None
+        if count < 2:
+            raise InputError(f"{name} = {text!r}: COUNT = {count} is out of range: "
+                             f"expected an integer >= 2")
+    if len(parts) == 4:
+        if parts[3] not in ("lin", "log"):
+            raise InputError(f"{name} = {text!r}: spacing {parts[3]!r} must be 'lin' or 'log'")
+        log = parts[3] == "log"
+    if not stop > start:
+        raise InputError(f"{name} = {text!r}: STOP must be larger than START")
+    if log is None:
+        log = stop / start >= 100
+    if log:
+        return np.geomspace(start, stop, count)
+    return np.linspace(start, stop, count)
+
+
+def is_finite_scalar(x: Any) -> bool:
+    """True when ``x`` is a finite real number."""
+    try:
+        return math.isfinite(float(x))
+    except (TypeError, ValueError):
+        return False
