@@ -8,7 +8,8 @@ from .bodies.condition import skin_condition
 from .bodies.finger import Fingerpad, finger_preset
 from .bodies.texture import texture_preset
 from .calibration import DEFAULT_LOSS_FRACTION, default_calibration
-from .friction import ShearLaw, shear_law as make_shear_law
+from .friction import ShearLaw
+from .friction import shear_law as make_shear_law
 from .models.finger_on_texture import FingerTextureResult, finger_on_texture
 from .units import InputError, as_si
 

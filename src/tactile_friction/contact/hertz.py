@@ -41,7 +41,8 @@ def reduced_modulus(modulus_1, poisson_1, modulus_2=np.inf, poisson_2=0.0):
         Reduced modulus E* [Pa].
     """
     e1 = check_array(modulus_1, "modulus_1", "Pa")
-    e2 = check_array(modulus_2, "modulus_2", "Pa")
+    e2 = np.asarray(modulus_2, dtype=float)
+    check_array(np.where(np.isposinf(e2), 1.0, e2), "modulus_2", "Pa")
     n1 = check_array(poisson_1, "poisson_1", "", minimum=-1.0, maximum=0.5)
     n2 = check_array(poisson_2, "poisson_2", "", minimum=-1.0, maximum=0.5)
     with np.errstate(divide="ignore"):

@@ -27,7 +27,7 @@ import numpy as np
 
 from ..bodies.finger import Fingerpad, finger_preset
 from ..contact.jkr import apparent_load, pull_off_force
-from ..friction import ConstantShear, ShearLaw
+from ..friction import ShearLaw
 from ..units import InputError, check_array
 from ..validity import LIMITS, flag
 from ._result import ResultMixin, quantity_field
