@@ -53,7 +53,7 @@ def test_layered_contact_brentq_baseline(benchmark, layered_points, throughput):
     skin = skin_preset("forearm-dry")
     r, f = layered_points
     r, f = r[:N_BRENTQ], f[:N_BRENTQ]
-    out = benchmark.pedantic(lambda: [_brentq_one(skin, ri, fi) for ri, fi in zip(r, f)],
+    out = benchmark.pedantic(lambda: [_brentq_one(skin, ri, fi) for ri, fi in zip(r, f, strict=True)],
                              rounds=3, iterations=1)
     np.testing.assert_allclose(out, skin.contact(r, f).contact_radius, rtol=1e-9)
     rate = N_BRENTQ / benchmark.stats.stats.median
