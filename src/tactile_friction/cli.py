@@ -266,6 +266,55 @@ def _cmd_probe(args, argv):
     return 0
 
 
+def _cmd_validate(args, argv):
+    from .report import CHECKS, run_checks, write_report
+
+    specs = CHECKS
+    if args.only:
+        wanted = [w.strip() for w in args.only.split(",") if w.strip()]
+        known = {c.id for c in CHECKS}
+        unknown = [w for w in wanted if w not in known and not any(
+            c.id.startswith(w) for c in CHECKS)]
+        if unknown:
+            raise InputError(f"--only = {', '.join(unknown)} matches no check id (see the ids in "
+                             f"validation.json; a prefix such as 'skin.' selects a group)")
+        specs = [c for c in CHECKS if any(c.id == w or c.id.startswith(w) for w in wanted)]
+    command = "tactile " + " ".join(shlex.quote(a) for a in argv)
+    try:
+        from tqdm import tqdm
+        bar = tqdm(total=len(specs) + 8, desc="tactile validate", unit="step", file=sys.stderr,
+                   disable=None if not args.progress else False)
+    except ImportError:  # pragma: no cover - tqdm is a dependency
+        bar = None
+
+    def tick(name):
+        if bar is not None:
+            bar.set_postfix_str(name[:40])
+            bar.update(1)
+
+    results = run_checks(specs, progress=tick)
+    html_path, json_path = write_report(args.output, results, command=command,
+                                        version=__version__, figures_progress=tick)
+    if bar is not None:
+        bar.close()
+    failing = [r for r in results if not r.agrees]
+    if args.format == "json":
+        _emit_json({"checks": [r.as_json() for r in results], "agrees": not failing,
+                    "report": str(html_path), "validation_json": str(json_path)}, argv)
+    else:
+        print(f"tactile validate: {len(results) - len(failing)} of {len(results)} checks agree "
+              f"with the thesis")
+        print(f"  report: {html_path}")
+        print(f"  checks: {json_path}")
+        if failing:
+            print(f"  {len(failing)} checks do not agree (the notes in the report say why):")
+            for r in failing:
+                unit = f" {r.unit}" if r.unit != "1" else ""
+                print(f"  - {r.id}: computed {r.computed:.4g}{unit}; published "
+                      f"{r.published.text} ({r.published.source})")
+    return 1 if failing else 0
+
+
 def _cmd_presets(args, argv):
     from .bodies import FINGER_PRESETS, SKIN_CONDITIONS, TEXTURE_PRESETS
     from .skin import SKIN_PRESETS
@@ -322,7 +371,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Predict and explain the friction a finger feels on a surface "
                     "(mechanistic model after van Kuilenburg's thesis). Quantities take "
                     "units: 5um, 20mN/m, 1N, 47kPa.",
-        epilog="Examples:\n  tactile predict --texture R5-L50\n"
+        epilog="Examples:\n  tactile validate\n  tactile predict --texture R5-L50\n"
                "  tactile predict --tip-radius 5um --spacing 50um --load 1N --format json\n"
                "  tactile skin modulus --length-scale 1um:10mm:13\n"
                "  tactile probe --case 6",
@@ -401,6 +450,21 @@ def build_parser() -> argparse.ArgumentParser:
     pr.add_argument("--points", type=int, default=50, help="loads in the range (default 50)")
     _add_format(pr)
     pr.set_defaults(func=_cmd_probe)
+
+    va = sub.add_parser("validate", help="reproduce the thesis: checks, figures, HTML report",
+                        description="Recompute every published number the model computes, "
+                                    "compare it with the thesis at its printed precision, "
+                                    "regenerate the figures and write a self-contained HTML "
+                                    "report and validation.json. Exit status 0 when every check "
+                                    "agrees, 1 when any does not.")
+    va.add_argument("--output", default="tactile-validation", metavar="DIR",
+                    help="directory for report.html and validation.json "
+                         "(default ./tactile-validation)")
+    va.add_argument("--only", metavar="IDS", help="comma-separated check ids or id prefixes")
+    va.add_argument("--progress", action="store_true",
+                    help="show the progress bar even when stderr is not a terminal")
+    _add_format(va)
+    va.set_defaults(func=_cmd_validate)
 
     ps = sub.add_parser("presets", help="list the bundled textures, fingers and skin presets")
     _add_format(ps)

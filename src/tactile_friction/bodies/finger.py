@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..data import read_table
 from ..skin.powerlaw import PowerLaw
 from ..units import InputError, as_si
 
@@ -125,13 +126,14 @@ class Fingerpad:
             self.modulus_exponent
 
 
-FINGER_PRESETS = {
-    "thesis-index": Fingerpad(
-        radius=11e-3, area_exponent=0.36, modulus_at_1N=47e3, ridge_density=1680.0,
-        ridge_half_width=175e-6, micro_coefficient=5000.0, micro_exponent=-0.7,
-        name="thesis-index",
-        source="Paper C Table 3 and Sec 4; Thesis Ch 3.2.1 (left index finger, male, 37-38 y); "
-               "C0 derived from n = 0.36 and E(1 N) = 47 kPa"),
+FINGER_PRESETS: dict[str, Fingerpad] = {
+    row["name"]: Fingerpad(
+        radius=float(row["radius"]), area_exponent=float(row["area_exponent"]),
+        modulus_at_1N=float(row["modulus_at_1N"]), ridge_density=float(row["ridge_density"]),
+        ridge_half_width=float(row["ridge_half_width"]),
+        micro_coefficient=float(row["micro_coefficient"]),
+        micro_exponent=float(row["micro_exponent"]), name=row["name"], source=row["source"])
+    for row in read_table("fingers")
 }
 
 

@@ -13,6 +13,7 @@ import numpy as np
 
 from ..contact.hertz import hertz_contact_radius, reduced_modulus
 from ..contact.jkr import apparent_load, pull_off_force
+from ..data import read_table
 from ..units import check_array
 from ..validity import LIMITS, flag
 from ._result import ResultMixin, quantity_field
@@ -20,11 +21,9 @@ from ._result import ResultMixin, quantity_field
 __all__ = ["BALL_ON_DISK", "BallTextureResult", "ball_contact_ratio_closed_form",
            "ball_on_texture", "ball_relative_indentation_closed_form"]
 
-#: Paper C Table 1: steel E1 = 210 GPa, nu1 = 0.3; PP E2 = 1.5 GPa, nu2 = 0.45; R0 = 3 mm;
-#: F = 0.1 N; W12 = 60 mN/m.
-BALL_ON_DISK = {"steel_modulus": 210e9, "steel_poisson": 0.3, "ball_modulus": 1.5e9,
-                "ball_poisson": 0.45, "ball_radius": 3e-3, "normal_load": 0.1,
-                "work_of_adhesion": 0.060, "source": "Paper C Table 1"}
+#: Paper C Table 1 (``data/ball_on_disk.csv``): steel 210 GPa / 0.3, PP 1.5 GPa / 0.45, ball
+#: radius 3 mm, 0.1 N, W12 = 60 mN/m.
+BALL_ON_DISK = {row["parameter"]: float(row["value"]) for row in read_table("ball_on_disk")}
 
 
 def ball_contact_ratio_closed_form(tip_radius, spacing, apparent_load_total,
@@ -72,8 +71,8 @@ class BallTextureResult(ResultMixin):
     inputs: dict = None  # type: ignore[assignment]
 
 
-def ball_on_texture(tip_radius, spacing, normal_load=0.1, *, ball_radius=3e-3,
-                    work_of_adhesion=0.060, shear_strength=0.0, loss_fraction=0.0,
+def ball_on_texture(tip_radius, spacing, normal_load=None, *, ball_radius=None,
+                    work_of_adhesion=None, shear_strength=0.0, loss_fraction=0.0,
                     reduced_modulus_value=None) -> BallTextureResult:
     """PP ball on a texture, Paper C Eq 7-16 (defaults: Table 1).
 
@@ -82,11 +81,11 @@ def ball_on_texture(tip_radius, spacing, normal_load=0.1, *, ball_radius=3e-3,
     tip_radius, spacing : array_like
         R and lambda [m], > 0.
     normal_load : array_like
-        F [N], > 0; 0.1 N (Table 1).
+        F [N], > 0; 0.1 N (Table 1) when None.
     ball_radius : float
-        R0 [m]; 3 mm.
+        R0 [m]; 3 mm (Table 1) when None.
     work_of_adhesion : array_like
-        W12 [N/m]; 60 mN/m.
+        W12 [N/m]; 60 mN/m (Table 1) when None.
     shear_strength : array_like
         tau [Pa] for the adhesion term (Paper C quotes 250-300 MPa); 0 by default.
     loss_fraction : array_like
@@ -94,6 +93,10 @@ def ball_on_texture(tip_radius, spacing, normal_load=0.1, *, ball_radius=3e-3,
     reduced_modulus_value : float, optional
         E* [Pa]; from Table 1 (steel on PP) by default.
     """
+    normal_load = BALL_ON_DISK["normal_load"] if normal_load is None else normal_load
+    ball_radius = BALL_ON_DISK["ball_radius"] if ball_radius is None else ball_radius
+    if work_of_adhesion is None:
+        work_of_adhesion = BALL_ON_DISK["work_of_adhesion"]
     r = check_array(tip_radius, "tip_radius", "m")
     lam = check_array(spacing, "spacing", "m")
     f = check_array(normal_load, "normal_load", "N")

@@ -1,0 +1,234 @@
+"""Figures of the validation report, regenerated from the model with matplotlib."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+
+from ..bodies import PROBE_CASES, skin_condition, texture_preset
+from ..calibration import default_calibration
+from ..data import read_table
+from ..models.ball_on_texture import ball_on_texture
+from ..models.finger_on_texture import finger_on_texture
+from ..models.probe_on_skin import probe_on_forearm
+from ..skin import skin_preset
+from .checks import PROBE_LOSS_FRACTION, PROBE_SHEAR_STRENGTH, literature_points
+
+__all__ = ["FIGURES", "render_all"]
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update({"font.size": 10, "axes.grid": True, "grid.alpha": 0.3,
+                         "figure.dpi": 110, "savefig.bbox": "tight"})
+    return plt
+
+
+def fig_modulus_vs_length_scale(plt):
+    """E*_eff(a) with the Table 2 band and the literature points (Fig 2.3, Paper B Fig 5)."""
+    fig, ax = plt.subplots(figsize=(7, 4.8))
+    a = np.geomspace(1e-7, 3e-2, 300)
+    for name, color in (("forearm-dry", "C0"), ("forearm-wet", "C1")):
+        skin = skin_preset(name)
+        lo, hi = skin.modulus_band(a)
+        ax.fill_between(a * 1e3, lo, hi, color=color, alpha=0.15,
+                        label=f"{name}: Paper B Table 2 range")
+        ax.loglog(a * 1e3, skin.effective_modulus(a), color=color, lw=2,
+                  label=f"{name}: Eq 2.9 (Table 2.1)")
+    pts = literature_points()
+    for vivo, marker, label in ((True, "o", "in vivo (Paper B text)"),
+                                (False, "s", "isolated SC / epidermis (Paper B text)")):
+        sel = [p for p in pts if p.in_vivo == vivo]
+        ax.loglog([p.length_scale * 1e3 for p in sel], [p.modulus for p in sel], marker,
+                  color="k", mfc="none" if vivo else "0.5", ls="none", label=label)
+    ax.set_xlabel("contact length scale a [mm]")
+    ax.set_ylabel("effective modulus E*_eff [Pa]")
+    ax.set_title("Skin effective modulus against length scale")
+    ax.legend(fontsize=8, loc="upper right")
+    return fig
+
+
+def fig_modulus_vs_indentation(plt):
+    """E*_eff against indentation for several indenter radii, delta <= 0.25 R (Paper B Fig 6)."""
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    skin = skin_preset("forearm-dry")
+    for r in (10e-6, 100e-6, 1e-3, 10e-3):
+        d = np.geomspace(1e-8, 0.25 * r, 200)
+        ax.loglog(d * 1e6, skin.effective_modulus(np.sqrt(d * r)), lw=2,
+                  label=f"R = {r * 1e3:g} mm")
+    ax.axvline(10, color="0.4", ls=":", lw=1)
+    ax.annotate("delta = 10 um (Paper B abstract)", (10, 2e5), fontsize=8, rotation=90,
+                va="bottom", ha="right")
+    ax.set_xlabel("indentation delta [um]")
+    ax.set_ylabel("effective modulus E*_eff [Pa]")
+    ax.set_title("E*_eff against indentation, a = sqrt(delta R) (Paper B Eq 8)")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def fig_probe_areas(plt):
+    """A0 and A_real against load for the 7.8 mm glass probe (Ch 2.2)."""
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    loads = np.geomspace(0.01, 2.0, 60)
+    for skin, ls in (("cleaned", "-"), ("hydrated", "--")):
+        res = probe_on_forearm(7.8e-3, loads, shear_strength=PROBE_SHEAR_STRENGTH,
+                               work_of_adhesion=skin_condition(skin).work_of_adhesion)
+        ax.loglog(loads, res.apparent_contact_area * 1e6, "C0", ls=ls, lw=2,
+                  label=f"A0, {skin}")
+        ax.loglog(loads, res.real_contact_area * 1e6, "C3", ls=ls, lw=2,
+                  label=f"A_real, {skin}")
+    m0 = np.polyfit(np.log(loads), np.log(res.apparent_contact_area), 1)[0]
+    ax.set_xlabel("normal load F [N]")
+    ax.set_ylabel("contact area [mm^2]")
+    ax.set_title(f"7.8 mm probe on the forearm (Eq 2.12, 2.21); A0 ~ F^{m0:.2f} at W12 = 0.1 N/m")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def fig_probe_exponents(plt):
+    """Exponent n of the nine Table 2.2 cases by skin condition (Fig 2.5)."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    colors = {"cleaned": "C0", "normal": "C2", "hydrated": "C3"}
+    for c in PROBE_CASES:
+        loads = np.geomspace(c.load_min, c.load_max, 30)
+        res = probe_on_forearm(c.probe_radius, loads, shear_strength=PROBE_SHEAR_STRENGTH,
+                               loss_fraction=PROBE_LOSS_FRACTION,
+                               work_of_adhesion=skin_condition(c.skin).work_of_adhesion)
+        ax.bar(c.case, res.exponent_n, color=colors[c.skin])
+    for skin, color in colors.items():
+        ax.bar(np.nan, np.nan, color=color, label=skin)
+    ax.axhspan(0.67, 1.11, color="0.85", zorder=0, label="literature range 0.67-1.11 (Fig 2.1)")
+    ax.axhline(1.0, color="k", lw=0.8)
+    ax.set_xticks([c.case for c in PROBE_CASES])
+    ax.set_xlabel("case of Table 2.2")
+    ax.set_ylabel("exponent n of F_mu = k F^n")
+    ax.set_ylim(0.5, 1.2)
+    ax.set_title(f"Model exponents n (tau = {PROBE_SHEAR_STRENGTH / 1e3:g} kPa, "
+                 f"beta = {PROBE_LOSS_FRACTION:g})")
+    ax.legend(fontsize=8, loc="lower right")
+    return fig
+
+
+def fig_contact_vs_texture(plt):
+    """Contact ratio and relative indentation against spacing and tip radius at 1 N (Fig 3.3)."""
+    fig, axes = plt.subplots(2, 2, figsize=(9, 6.5))
+    lam = np.geomspace(10e-6, 300e-6, 100)
+    radii = np.array([2e-6, 5e-6, 10e-6, 20e-6])
+    res = finger_on_texture(radii[:, None], lam[None, :], 1.0, shear_strength=0.0)
+    for i, r in enumerate(radii):
+        ok = np.asarray(res.valid)[i]
+        for ax, field in ((axes[0, 0], res.contact_ratio), (axes[1, 0], res.relative_indentation)):
+            ax.loglog(lam * 1e6, np.where(ok, field[i], np.nan), lw=2, color=f"C{i}",
+                      label=f"R = {r * 1e6:g} um")
+            ax.loglog(lam * 1e6, np.where(ok, np.nan, field[i]), lw=1, ls=":", color=f"C{i}")
+    rr = np.geomspace(1e-6, 30e-6, 100)
+    spacings = np.array([20e-6, 50e-6, 100e-6, 200e-6])
+    res2 = finger_on_texture(rr[None, :], spacings[:, None], 1.0, shear_strength=0.0)
+    for i, s in enumerate(spacings):
+        ok = np.asarray(res2.valid)[i]
+        for ax, field in ((axes[0, 1], res2.contact_ratio), (axes[1, 1], res2.relative_indentation)):
+            ax.loglog(rr * 1e6, np.where(ok, field[i], np.nan), lw=2, color=f"C{i}",
+                      label=f"spacing = {s * 1e6:g} um")
+            ax.loglog(rr * 1e6, np.where(ok, np.nan, field[i]), lw=1, ls=":", color=f"C{i}")
+    axes[0, 0].set_ylabel("contact ratio A_real/A0 [-]")
+    axes[1, 0].set_ylabel("relative indentation a/R [-]")
+    axes[1, 0].set_xlabel("spacing [um]")
+    axes[1, 1].set_xlabel("tip radius R [um]")
+    for ax in axes.ravel():
+        ax.legend(fontsize=7)
+    fig.suptitle("Fingerpad on textures at 1 N (Eq 3.7-3.8, W12 = 20 mN/m); dotted: invalid")
+    return fig
+
+
+def _bars(plt, skin: str, title: str):
+    cal = default_calibration()
+    rows = [r for r in read_table("measured_friction") if r["skin"] == skin]
+    names = [r["texture"] for r in rows]
+    measured = np.array([float(r["friction_coefficient"]) for r in rows])
+    w = skin_condition("normal" if skin == "normal" else "hydrated").work_of_adhesion
+    tex = [texture_preset(n) for n in names]
+    res = finger_on_texture(np.array([t.tip_radius for t in tex]),
+                            np.array([t.spacing for t in tex]), 1.0, work_of_adhesion=w,
+                            shear_strength=cal.shear_strength, loss_fraction=cal.loss_fraction)
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    x = np.arange(len(names))
+    ax.bar(x, res.adhesion_friction_coefficient, 0.6, color="C0", label="model: adhesion")
+    ax.bar(x, res.deformation_friction_coefficient, 0.6, bottom=res.adhesion_friction_coefficient,
+           color="C1", label="model: deformation")
+    err = 0.2 * measured if skin == "normal" else None
+    ax.errorbar(x, measured, yerr=err, fmt="kD", capsize=4,
+                label="measured (Ch 4.2)" + (", +-20% SD" if err is not None else ""))
+    ax.set_xticks(x, names)
+    ax.set_ylabel("coefficient of friction [-]")
+    ax.set_title(title.format(tau=cal.shear_strength / 1e6, w=w * 1e3))
+    ax.legend(fontsize=8)
+    return fig
+
+
+def fig_dry_textures(plt):
+    """Model against measured mu for the dry textures, adhesion / deformation split (Ch 4.2)."""
+    return _bars(plt, "normal", "Dry skin, 1 N: one fitted tau = {tau:.2f} MPa, W12 = {w:g} mN/m")
+
+
+def fig_damp_textures(plt):
+    """Damp skin: measured against the model with W12 = 100 mN/m (Ch 4.2, Fig 4.10)."""
+    return _bars(plt, "damp", "Damp skin, 1 N: tau = {tau:.2f} MPa, W12 = {w:g} mN/m "
+                 "(stratum corneum softening not modelled)")
+
+
+def fig_ball_on_disk(plt):
+    """PP ball on textures: contact ratio and relative indentation against lambda/R (Paper C Fig 3)."""
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+    ratio = np.geomspace(2, 100, 100)
+    for i, r in enumerate((2e-6, 5e-6, 10e-6, 20e-6)):
+        res = ball_on_texture(r, ratio * r)
+        axes[0].loglog(ratio, res.contact_ratio, color=f"C{i}", lw=2, label=f"R = {r * 1e6:g} um")
+        axes[1].loglog(ratio, res.relative_indentation, color=f"C{i}", lw=2)
+    hertz = ball_on_texture(5e-6, ratio * 5e-6, work_of_adhesion=0.0)
+    axes[0].loglog(ratio, hertz.contact_ratio, "k:", label="Hertz (W12 = 0)")
+    axes[1].loglog(ratio, hertz.relative_indentation, "k:")
+    axes[0].set_ylabel("contact ratio A_real/A0 [-]")
+    axes[1].set_ylabel("relative indentation a/R [-]")
+    for ax in axes:
+        ax.set_xlabel("lambda / R [-]")
+    axes[0].legend(fontsize=8)
+    fig.suptitle("PP ball (3 mm) on textures, 0.1 N, W12 = 60 mN/m (Paper C Eq 15-16)")
+    return fig
+
+
+FIGURES = [
+    ("modulus-length-scale", "E*_eff(a) with its range band and the literature points "
+     "(Thesis Fig 2.3, Paper B Fig 5)", fig_modulus_vs_length_scale),
+    ("modulus-indentation", "E*_eff against indentation for several radii (Paper B Fig 6)",
+     fig_modulus_vs_indentation),
+    ("probe-areas", "A0 and A_real against load for the forearm probe (Ch 2.2)", fig_probe_areas),
+    ("probe-exponents", "Exponent n of the nine Table 2.2 cases by skin condition (Fig 2.5)",
+     fig_probe_exponents),
+    ("texture-contact", "Contact ratio and relative indentation against spacing and tip radius "
+     "at 1 N (Fig 3.3)", fig_contact_vs_texture),
+    ("dry-textures", "Model against measured coefficient of friction, dry textures, with the "
+     "adhesion / deformation split (Ch 4.2)", fig_dry_textures),
+    ("damp-textures", "Damp skin (Ch 4.2, Fig 4.10)", fig_damp_textures),
+    ("ball-on-disk", "Ball-on-disk contact ratio against lambda/R (Paper C Fig 3)",
+     fig_ball_on_disk),
+]
+
+
+def render_all(progress=None) -> list[tuple[str, str, bytes]]:
+    """Render every figure to PNG bytes: a list of (name, caption, png)."""
+    plt = _plt()
+    out = []
+    for name, caption, make in FIGURES:
+        fig = make(plt)
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png")
+        plt.close(fig)
+        out.append((name, caption, buf.getvalue()))
+        if progress is not None:
+            progress(name)
+    return out

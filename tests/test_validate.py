@@ -1,0 +1,231 @@
+"""`tactile validate`: every check's computed value against an independent computation, the
+report and the exit status."""
+
+import base64
+import dataclasses
+import json
+from html.parser import HTMLParser
+
+import numpy as np
+import pytest
+
+from tactile_friction import cli
+from tactile_friction.report import CHECKS, run_checks
+from tactile_friction.report.checks import literature_points
+from tactile_friction.report.figures import FIGURES
+
+from .conftest import TABLE_2_1
+from .test_layered import eq_2_9_literal
+
+DRY = TABLE_2_1["dry"]
+WET = TABLE_2_1["wet"]
+# thesis finger, computed from its printed parameters (Paper C Table 3, Ch 3.2.1)
+R0, N_AREA, E1N, ETA_R, A1, CI, GAMMA = 11e-3, 0.36, 47e3, 1680.0, 175e-6, 5000.0, -0.7
+ALPHA = 2 / N_AREA - 3
+A0_1N = np.pi * (3 * R0 / (4 * E1N)) ** (2 / 3)
+TEXTURES = {"R5-L20": (5e-6, 20e-6), "R5-L50": (5e-6, 50e-6), "R5-L100": (5e-6, 100e-6),
+            "R2-L20": (2e-6, 20e-6), "R10-L100": (10e-6, 100e-6)}
+MEASURED_DRY = {"R5-L20": 0.48, "R5-L50": 0.38, "R5-L100": 0.36, "R2-L20": 0.40,
+                "R10-L100": 0.36}
+
+
+def e_dry(a):
+    return eq_2_9_literal(a, *DRY)
+
+
+def texture_closed_form(r, lam, w=0.02, f=1.0):
+    """Eq 3.7-3.8 closed forms with the total apparent load (independent of the chain code)."""
+    a0 = A0_1N * f ** (2 / (3 + ALPHA))
+    n = 2 * A1 * ETA_R * a0 / lam**2
+    fadh = 1.5 * np.pi * r * w
+    fi = f / n
+    fapp = n * (fi + 2 * fadh + 2 * np.sqrt(fadh * (fi + fadh)))
+    k = 3 + GAMMA
+    ratio = (np.pi * (2 * A1 * ETA_R) ** ((1 + GAMMA) / k) * (3 / (4 * CI)) ** (2 / k)
+             * r ** (2 / k) * lam ** (-2 * (1 + GAMMA) / k) * (fapp / a0) ** (2 / k))
+    rel = ((2 * A1 * ETA_R) ** (-1 / k) * (3 / (4 * CI)) ** (1 / k) * r ** (-(2 + GAMMA) / k)
+           * lam ** (2 / k) * (fapp / a0) ** (1 / k))
+    return ratio * a0, rel, n, a0
+
+
+def tau_sample(name, beta=0.55):
+    area, rel, _, _ = texture_closed_form(*TEXTURES[name])
+    return (MEASURED_DRY[name] - 3 / 16 * beta * rel) / area
+
+
+def tau_default():
+    xs = np.array([texture_closed_form(*TEXTURES[t])[0] for t in TEXTURES])
+    ys = np.array([MEASURED_DRY[t] - 3 / 16 * 0.55 * texture_closed_form(*TEXTURES[t])[1]
+                   for t in TEXTURES])
+    return float(np.sum(xs * ys) / np.sum(xs**2))
+
+
+def mu_model(name, w):
+    area, rel, _, _ = texture_closed_form(*TEXTURES[name], w=w)
+    return tau_default() * area + 3 / 16 * 0.55 * rel
+
+
+def lit_expected(point_id):
+    p = {q.id: q for q in literature_points()}[point_id]
+    layers = WET if "wet" in p.tissue else DRY
+    return eq_2_9_literal(p.length_scale, *layers) / 1e3
+
+
+EXPECTED = {
+    "skin.modulus-1um": lambda: e_dry(1e-6) / 1e6,
+    "skin.modulus-mm": lambda: min(e_dry(a) for a in np.geomspace(1e-3, 3e-3, 50)) / 1e3,
+    "skin.paperB-10um-R10um": lambda: e_dry(np.sqrt(10e-6 * 10e-6)) / 1e6,
+    "skin.paperB-10um-R10mm": lambda: e_dry(np.sqrt(10e-6 * 10e-3)) / 1e6,
+    "skin.exponent-micro": lambda: np.polyfit(np.log(np.geomspace(1e-6, 1e-5, 41)), np.log(
+        [e_dry(a) for a in np.geomspace(1e-6, 1e-5, 41)]), 1)[0],
+    "skin.ch23-meso-constant": lambda: 6 * (50e-6) ** -0.64 / 1e3,
+    "skin.ch23-macro-constant": lambda: 1e5 * (3e-3) ** 0.47 / 1e3,
+    "probe.A0-exponent": lambda: 2 / 3.47,
+    "probe.Areal-exponent": lambda: 2 / 3.47 * (1.47 / 2.36 + 1),
+    "finger.alpha": lambda: 2 / 0.36 - 3,
+    "finger.modulus-1N": lambda: 47.0,
+    "finger.ridge-ratio": lambda: 2 * 175e-6 * 1680,
+    "texture.adhesion-force-min": lambda: 0.0,
+    "texture.adhesion-force-max": lambda: texture_closed_form(5e-6, 20e-6)[2] * 1.5 * np.pi
+    * 5e-6 * 0.1,
+    "texture.mu-def-min": lambda: min(3 / 16 * 0.5 * texture_closed_form(*v)[1]
+                                      for v in TEXTURES.values()),
+    "texture.mu-def-max": lambda: max(3 / 16 * 0.5 * texture_closed_form(*v)[1]
+                                      for v in TEXTURES.values()),
+    "paperD.C_adh": lambda: 10e6 * 100e6 ** (-2 / 3) * (60e-6 / 2) ** (1 / 3),
+    "paperD.C_def": lambda: 0.31 * 100e6 ** (-1 / 3) * (60e-6 / 2) ** (-1 / 3),
+    "paperD.E-min": lambda: 0.75 / 0.017**2 * 2 / 60e-6 / 1e6,
+    "paperA.tensile-stress": lambda: (4 + 0.49) / 8 * np.pi,
+    "paperA.von-mises": lambda: np.sqrt((1 - 0.98) ** 2 / 9 + 0.02 * 1.51 / 12 * np.pi
+                                        + (16 - 1.96 + 7 * 0.49**2) / 192 * np.pi**2),
+    "paperA.viscous-min": lambda: 0.17 * 1e-3 / (4e-5 / 900) / 1e3,
+    "paperA.viscous-max": lambda: 0.17 * 10e-3 / (1.5e-5 / 900) / 1e3,
+    "paperA.adams-glass-min": lambda: 5.6,
+    "paperA.adams-glass-max": lambda: 18.4,
+}
+for _t in TEXTURES:
+    EXPECTED[f"texture.tau-{_t}"] = lambda t=_t: tau_sample(t) / 1e6
+    EXPECTED[f"texture.mu-dry-{_t}"] = lambda t=_t: mu_model(t, 0.02)
+    EXPECTED[f"texture.mu-damp-{_t}"] = lambda t=_t: mu_model(t, 0.1)
+for _p in literature_points():
+    EXPECTED[f"literature.{_p.id}"] = lambda i=_p.id: lit_expected(i)
+
+# Checks whose value comes from a fit inside the probe chain: bounded by physics instead.
+BOUNDS = {
+    "skin.exponent-macro": (0.3, 0.7),     # local exponent over 0.9-6 mm spans 0.05-0.6
+    "skin.exponent-meso": (-0.8, -0.5),
+    "probe.n-min": (0.5, 1.3), "probe.n-max": (0.5, 1.3),
+    "probe.n-hydrated-case5": (0.5, 1.0), "probe.n-hydrated-case7": (0.5, 1.0),
+    # cleaned: between the real-area exponent (~0.94) and the deformation one (1 + 1/(3+a))
+    "probe.n-cleaned-case4": (0.93, 1.29), "probe.n-cleaned-case6": (0.93, 1.29),
+    "paperD.texture-exponent-min": (-1.0, 0.3), "paperD.texture-exponent-max": (-1.0, 0.3),
+}
+
+
+@pytest.fixture(scope="module")
+def results():
+    return {r.id: r for r in run_checks()}
+
+
+@pytest.mark.parametrize("spec", CHECKS, ids=[c.id for c in CHECKS])
+def test_every_check_computed_value(spec, results):
+    r = results[spec.id]
+    assert spec.id in EXPECTED or spec.id in BOUNDS, f"no independent expectation for {spec.id}"
+    if spec.id in EXPECTED:
+        assert r.computed == pytest.approx(float(EXPECTED[spec.id]()), rel=1e-6, abs=1e-12)
+    else:
+        lo, hi = BOUNDS[spec.id]
+        assert lo <= r.computed <= hi
+    assert r.note and r.published.source and r.unit
+    if r.published.rule != "band":
+        assert r.agrees == r.published.agrees(r.computed)
+
+
+def test_known_agreements_and_disagreements(results):
+    """Spot checks of the verdicts: these follow from the printed numbers."""
+    for cid in ("skin.modulus-1um", "probe.A0-exponent", "probe.Areal-exponent", "finger.alpha",
+                "finger.ridge-ratio", "paperD.C_adh", "paperD.C_def", "paperD.E-min",
+                "paperA.tensile-stress", "paperA.von-mises", "texture.tau-R2-L20"):
+        assert results[cid].agrees, cid
+    for cid in ("skin.ch23-meso-constant", "texture.mu-damp-R5-L20", "literature.yuan-dry-1"):
+        assert not results[cid].agrees, cid
+
+
+class _Collector(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.images, self.rows, self.stack = [], 0, []
+
+    def handle_starttag(self, tag, attrs):
+        if tag not in ("meta", "img", "br"):
+            self.stack.append(tag)
+        if tag == "img":
+            self.images.append(dict(attrs)["src"])
+        if tag == "tr":
+            self.rows += 1
+
+    def handle_endtag(self, tag):
+        assert self.stack and self.stack[-1] == tag, f"unbalanced </{tag}>"
+        self.stack.pop()
+
+
+def test_report_builds_parses_and_holds_every_figure(tmp_path, capsys):
+    code = cli.main(["validate", "--output", str(tmp_path / "out")])
+    assert code in (0, 1)
+    html = (tmp_path / "out" / "report.html").read_text()
+    parser = _Collector()
+    parser.feed(html)
+    assert parser.stack == []
+    assert len(parser.images) == len(FIGURES)
+    for src in parser.images:
+        assert src.startswith("data:image/png;base64,")
+        assert base64.b64decode(src.split(",", 1)[1])[:8] == b"\x89PNG\r\n\x1a\n"
+    assert parser.rows >= len(CHECKS)
+    assert "tactile validate --output" in html and "tactile-friction" in html
+    payload = json.loads((tmp_path / "out" / "validation.json").read_text())
+    assert len(payload["checks"]) == len(CHECKS)
+    keys = {"id", "description", "published", "computed", "unit", "agrees", "note"}
+    assert all(keys <= set(c) for c in payload["checks"])
+    assert payload["agrees"] == (code == 0)
+    out = capsys.readouterr().out
+    assert f"of {len(CHECKS)} checks agree" in out
+
+
+def test_exit_status_and_json(tmp_path, capsys):
+    agreeing = "skin.modulus-1um,finger.alpha"
+    assert cli.main(["validate", "--only", agreeing, "--output", str(tmp_path),
+                     "--format", "json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert [c["id"] for c in d["checks"]] == ["skin.modulus-1um", "finger.alpha"]
+    assert d["agrees"] is True and "version" in d
+
+
+def test_deliberately_wrong_published_value_exits_1(tmp_path, capsys):
+    index = next(i for i, c in enumerate(CHECKS) if c.id == "finger.alpha")
+    wrong = dataclasses.replace(CHECKS[index], published=dataclasses.replace(
+        CHECKS[index].published, value=2.75))
+    original = CHECKS[index]
+    CHECKS[index] = wrong
+    try:
+        assert cli.main(["validate", "--only", "finger.alpha", "--output", str(tmp_path)]) == 1
+    finally:
+        CHECKS[index] = original
+    out = capsys.readouterr().out
+    assert "finger.alpha" in out and "do not agree" in out
+
+
+def test_nothing_written_when_rendering_fails(tmp_path, monkeypatch):
+    import tactile_friction.report.figures as figures
+
+    def boom(progress=None):
+        raise RuntimeError("render failed")
+
+    monkeypatch.setattr(figures, "render_all", boom)
+    with pytest.raises(RuntimeError):
+        cli.main(["validate", "--only", "finger.alpha", "--output", str(tmp_path / "o")])
+    assert not any((tmp_path / "o").glob("*"))
+
+
+def test_unknown_check_id(capsys, tmp_path):
+    assert cli.main(["validate", "--only", "nope", "--output", str(tmp_path)]) == 2
+    assert "matches no check id" in capsys.readouterr().err
