@@ -22,6 +22,17 @@ _LAW_PARAMETERS = {
 }
 
 
+def _resolve_finger(finger: str | Fingerpad) -> Fingerpad:
+    """A Fingerpad from an object, a preset name or a finger file (``.toml``)."""
+    if isinstance(finger, Fingerpad):
+        return finger
+    if str(finger).endswith(".toml") or "/" in str(finger):
+        from .measurement.finger_profile import read_finger_file
+
+        return read_finger_file(finger)
+    return finger_preset(finger)
+
+
 def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | None = None,
             skin: str = "normal", work_of_adhesion=None, shear_strength=None,
             shear_law: str | ShearLaw | None = None, loss_fraction=None,
@@ -54,7 +65,8 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
     loss_fraction : float, optional
         beta [-]; 0.55 (Ch 4.2) by default.
     finger : str or Fingerpad
-        The fingerpad; ``thesis-index`` by default.
+        The fingerpad: a preset name (``thesis-index``, the default), a finger file written by
+        ``tactile finger-profile`` (``.toml``) or a Fingerpad.
     deformation_load : {"applied", "apparent"}
         Load in the deformation term (Eq 3.9 as printed, or the total apparent load).
 
@@ -80,7 +92,7 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
         work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
     beta = DEFAULT_LOSS_FRACTION if loss_fraction is None else as_si(
         loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0, min_inclusive=True)
-    fp = finger_preset(finger) if isinstance(finger, str) else finger
+    fp = _resolve_finger(finger)
 
     calibration = None
     law: ShearLaw | None = None

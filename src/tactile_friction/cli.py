@@ -405,7 +405,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--film-thickness", metavar="LENGTH", help="lipid film thickness (viscous)")
     p.add_argument("--loss-fraction", metavar="NUMBER", help="viscoelastic loss fraction beta "
                                                             "(default 0.55)")
-    p.add_argument("--finger", default="thesis-index", help="fingerpad preset")
+    p.add_argument("--finger", default="thesis-index",
+                   help="fingerpad preset, or a finger file (.toml) from tactile finger-profile")
     p.add_argument("--deformation-load", choices=("applied", "apparent"), default="applied",
                    help="load in the deformation term: F as printed in Eq 3.9 (default) or "
                         "the total apparent load")
@@ -466,6 +467,10 @@ def build_parser() -> argparse.ArgumentParser:
     _add_format(va)
     va.set_defaults(func=_cmd_validate)
 
+    from .cli_measurement import add_measurement_parsers
+
+    add_measurement_parsers(sub, _add_format)
+
     ps = sub.add_parser("presets", help="list the bundled textures, fingers and skin presets")
     _add_format(ps)
     ps.set_defaults(func=_cmd_presets)
@@ -483,6 +488,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
+        if getattr(args, "needs_emit", False):
+            return int(args.func(args, argv, _emit_json, __version__) or 0)
         return int(args.func(args, argv) or 0)
     except InputError as exc:
         print(f"tactile: error: {exc}", file=sys.stderr)

@@ -1,0 +1,395 @@
+"""Measurement commands of ``tactile``: analyze, finger-profile, indentation, simulate."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .units import InputError, as_si
+
+__all__ = ["add_measurement_parsers"]
+
+STROKE_COLUMNS = ["file", "index", "direction", "start_time", "end_time", "steady_start",
+                  "steady_end", "friction_coefficient", "friction_coefficient_sd",
+                  "normal_load", "normal_load_sd", "peak_friction_coefficient", "friction_rate",
+                  "friction_trend", "stick_slip", "stick_slip_events", "stick_slip_amplitude",
+                  "stick_slip_frequency", "real_friction_coefficient"]
+
+
+def _reader_options(args):
+    from .measurement import ReaderOptions
+
+    units = {}
+    if args.force_unit:
+        units.update({"Fx": args.force_unit, "Fy": args.force_unit, "Fz": args.force_unit})
+    if args.time_unit:
+        units["time"] = args.time_unit
+    if args.position_unit:
+        units["position"] = args.position_unit
+    return ReaderOptions(delimiter=args.delimiter, time_column=args.time_column,
+                         fx_column=args.fx_column, fy_column=args.fy_column,
+                         fz_column=args.fz_column,
+                         position_column=args.position_column or "auto", units=units,
+                         allow_gaps=args.allow_gaps, allow_saturation=args.allow_saturation)
+
+
+def _analysis_options(args):
+    from .measurement import AnalysisOptions
+
+    return AnalysisOptions(
+        min_normal_load=float(as_si(args.min_normal_load, "--min-normal-load", "N")),
+        steady_trim=float(as_si(args.steady_trim, "--steady-trim", "", minimum=0.0,
+                                maximum=0.5, min_inclusive=True, max_inclusive=False)),
+        min_stroke_duration=float(as_si(args.min_stroke_duration, "--min-stroke-duration",
+                                        "s")),
+        stick_slip_min_drop=float(as_si(args.stick_slip_min_drop, "--stick-slip-min-drop", "")),
+        stick_slip_min_events=args.stick_slip_min_events, towards=args.towards,
+        adhesion_force=None if args.adhesion_force is None else float(
+            as_si(args.adhesion_force, "--adhesion-force", "N", min_inclusive=True)))
+
+
+def _stroke_rows(analyses):
+    for an in analyses:
+        for s in an.strokes:
+            d = s.as_json()
+            d["file"] = an.path
+            yield {k: d.get(k) for k in STROKE_COLUMNS}
+
+
+def _csv_text(analyses) -> str:
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=STROKE_COLUMNS, lineterminator="\n")
+    w.writeheader()
+    for row in _stroke_rows(analyses):
+        w.writerow({k: ("" if v is None else v) for k, v in row.items()})
+    return buf.getvalue()
+
+
+def _cmd_analyze(args, argv, emit_json, version):
+    from tqdm import tqdm
+
+    from .fileio import write_atomic
+    from .measurement import MeasurementFileError, analyze_recording, read_recording, repeat_trend
+
+    ropts, aopts = _reader_options(args), _analysis_options(args)
+    analyses, recordings, errors = [], [], []
+    for path in tqdm(args.files, desc="tactile analyze", unit="file", file=sys.stderr,
+                     disable=None if not args.progress else False):
+        try:
+            rec = read_recording(path, ropts)
+        except MeasurementFileError as exc:
+            errors.append(str(exc))
+            continue
+        recordings.append(rec)
+        an = analyze_recording(rec, aopts)
+        if args.direction != "all":
+            kept = tuple(s for s in an.strokes if s.direction == args.direction)
+            from .measurement import population_sd
+
+            mus = np.array([s.friction_coefficient for s in kept])
+            an = type(an)(an.path, kept, float(mus.mean()) if mus.size else float("nan"),
+                          population_sd(mus), an.duration, an.samples, an.excluded_samples,
+                          an.warnings + ((f"only '{args.direction}' strokes kept",)))
+        analyses.append(an)
+    if errors:
+        for e in errors:
+            print(f"tactile: error: {e}", file=sys.stderr)
+        print(f"tactile: error: {len(errors)} of {len(args.files)} file(s) could not be read; "
+              "nothing was written", file=sys.stderr)
+        return 2
+    repeats = None
+    per_file = [a.friction_coefficient for a in analyses if np.isfinite(a.friction_coefficient)]
+    if len(per_file) >= 3:
+        tr = repeat_trend(per_file)
+        repeats = {"friction_coefficient": per_file, "slope": tr.slope, "initial": tr.initial,
+                   "plateau": tr.plateau, "decay_repeats": tr.decay_repeats if np.isfinite(
+                       tr.decay_repeats) else None, "levels_off_at": tr.levels_off_at,
+                   "tolerance": tr.tolerance, "model": tr.model}
+    payload = {"files": [a.as_json() for a in analyses], "repeats": repeats,
+               "options": {k: v for k, v in vars(aopts).items()}}
+    if args.output:
+        out = Path(args.output)
+        out.mkdir(parents=True, exist_ok=True)
+        from .measurement.plots import plot_recording
+
+        for rec, an in zip(recordings, analyses, strict=True):
+            png = plot_recording(rec, an, aopts.min_normal_load)
+            write_atomic(out / (Path(rec.path).stem + ".png"), png)
+        write_atomic(out / "strokes.csv", _csv_text(analyses))
+        write_atomic(out / "analysis.json", json.dumps(
+            {**payload, "version": version, "command": "tactile " + " ".join(argv)}, indent=2,
+            default=lambda v: None))
+    if args.format == "json":
+        emit_json(payload, argv)
+    elif args.format == "csv":
+        sys.stdout.write(_csv_text(analyses))
+    else:
+        for an in analyses:
+            print(f"{an.path}: mu = {an.friction_coefficient:.3f} (population SD "
+                  f"{an.friction_coefficient_sd:.3f}, Paper E Eq 3) over {len(an.strokes)} "
+                  f"strokes; {an.duration:.1f} s, {an.excluded_samples} samples below "
+                  f"{aopts.min_normal_load:g} N excluded")
+            print(f"  {'#':>3} {'dir':>7} {'steady window [s]':>19} {'mu':>6} {'peak':>6} "
+                  f"{'Fz [N]':>13} {'dmu/dt':>7} {'stick-slip':>16}")
+            for s in an.strokes:
+                ss = (f"{s.stick_slip_events} @ {s.stick_slip_frequency:.1f} Hz" if s.stick_slip
+                      else "-")
+                print(f"  {s.index:>3} {s.direction:>7} {s.steady_start:>8.2f}-{s.steady_end:<8.2f}"
+                      f"  {s.friction_coefficient:>6.3f} {s.peak_friction_coefficient:>6.3f} "
+                      f"{s.normal_load:>6.3f}+-{s.normal_load_sd:<5.3f} "
+                      f"{s.friction_rate:>7.3f} {ss:>16}")
+            for w in an.warnings:
+                print(f"  - {w}")
+        if repeats:
+            lv = repeats["levels_off_at"]
+            print(f"repeats: mu from {repeats['initial']:.3f} to a plateau of "
+                  f"{repeats['plateau']:.3f} ({repeats['model']} fit); "
+                  + (f"levels off from file {lv}" if lv else "not levelled off yet"))
+        if args.output:
+            print(f"written: {Path(args.output) / 'strokes.csv'}, analysis.json and one plot "
+                  f"per file")
+    return 0
+
+
+def _list_or_file(text, name, unit, column):
+    """A comma-separated list of quantities, or a CSV file with a column ``column``."""
+    p = Path(text)
+    if p.is_file():
+        from .measurement.io import read_columns
+
+        values, _ = read_columns(p, {column: (column, unit)})
+        return values[column]
+    return np.array([as_si(v.strip(), name, unit) for v in text.split(",") if v.strip()])
+
+
+def _cmd_finger_profile(args, argv, emit_json, version):
+    from .bodies import finger_preset
+    from .bodies.finger import Fingerpad
+    from .measurement import fit_inkpad, ridge_geometry, write_finger_file
+    from .measurement.io import read_columns
+
+    base = finger_preset("thesis-index")
+    radius = float(as_si(args.finger_radius, "--finger-radius", "m"))
+    payload: dict = {"inputs": {"finger_radius": radius}}
+    fields = {"radius": radius, "area_exponent": base.area_exponent,
+              "modulus_at_1N": base.modulus_at_1N, "ridge_density": base.ridge_density,
+              "ridge_half_width": base.ridge_half_width,
+              "micro_coefficient": float(as_si(args.micro_coefficient, "--micro-coefficient",
+                                               "")),
+              "micro_exponent": float(as_si(args.micro_exponent, "--micro-exponent", "",
+                                            minimum=-3.0, maximum=3.0))}
+    se = {}
+    provenance = []
+    if args.inkpad:
+        values, _ = read_columns(args.inkpad, {"load": ("load", "N"), "area": ("area", "m^2")})
+        fit = fit_inkpad(values["load"], values["area"], radius)
+        fields.update(area_exponent=fit.area_exponent, modulus_at_1N=fit.modulus_at_1N)
+        se.update(area_exponent=fit.area_exponent_se, modulus_at_1N=fit.modulus_at_1N_se)
+        payload["inkpad"] = vars(fit)
+        provenance.append(f"inkpad fit of {fit.points} prints in {args.inkpad}")
+    if args.ridge_widths or args.furrow_widths:
+        if not (args.ridge_widths and args.furrow_widths):
+            raise InputError("give both --ridge-widths and --furrow-widths")
+        geo = ridge_geometry(_list_or_file(args.ridge_widths, "--ridge-widths", "m", "ridge"),
+                             _list_or_file(args.furrow_widths, "--furrow-widths", "m", "furrow"))
+        fields.update(ridge_density=geo.ridge_density, ridge_half_width=geo.ridge_half_width)
+        se.update(ridge_density=geo.ridge_density_se, ridge_half_width=geo.ridge_half_width_se)
+        payload["replica"] = vars(geo)
+        provenance.append("ridge and furrow widths of a replica")
+    if not provenance:
+        raise InputError("give --inkpad FILE and/or --ridge-widths and --furrow-widths")
+    finger = Fingerpad(**fields, name=args.name, source="; ".join(provenance))
+    payload["finger"] = {**fields, "modulus_exponent": finger.modulus_exponent,
+                         "macro_coefficient": finger.macro_coefficient,
+                         "ridge_area_ratio": finger.ridge_area_ratio}
+    payload["standard_error"] = se
+    if args.output:
+        write_finger_file(args.output, finger, uncertainties=se,
+                          provenance=f"tactile {' '.join(argv)} ({version})")
+        payload["output"] = str(args.output)
+    if args.format == "json":
+        emit_json(payload, argv)
+        return 0
+    print(f"tactile finger-profile: {args.name} (R0 = {radius * 1e3:g} mm)")
+    if "inkpad" in payload:
+        f = payload["inkpad"]
+        print(f"  inkpad: A0 = {f['area_at_1N'] * 1e6:.1f} mm^2 F^{f['area_exponent']:.3f} "
+              f"(+- {f['area_exponent_se']:.3f}; R^2 = {f['r_squared']:.3f}, {f['points']} prints)")
+        print(f"  alpha = 2/n - 3 = {f['modulus_exponent']:.2f} +- {f['modulus_exponent_se']:.2f};"
+              f" E*(1 N) = {f['modulus_at_1N'] / 1e3:.1f} +- {f['modulus_at_1N_se'] / 1e3:.1f} "
+              f"kPa; C0 = {f['macro_coefficient']:.4g}")
+    if "replica" in payload:
+        g = payload["replica"]
+        print(f"  ridges: density {g['ridge_density'] / 1e3:.3f} +- "
+              f"{g['ridge_density_se'] / 1e3:.3f} /mm, half-width "
+              f"{g['ridge_half_width'] * 1e6:.0f} +- {g['ridge_half_width_se'] * 1e6:.0f} um, "
+              f"A1/A0 = {g['ridge_area_ratio']:.2f}")
+    if args.output:
+        print(f"  finger file: {args.output} (use: tactile predict --finger {args.output})")
+    return 0
+
+
+def _cmd_indentation(args, argv, emit_json, version):
+    from .measurement import analyze_indentation
+    from .measurement.io import read_columns
+    from .skin import skin_preset
+
+    values, _ = read_columns(args.file, {"depth": (args.depth_column, "m"),
+                                         "load": (args.load_column, "N")})
+    kw = {}
+    if args.tip == "sphere":
+        if args.tip_radius is None:
+            raise InputError("--tip-radius is required for --tip sphere")
+        kw["tip_radius"] = float(as_si(args.tip_radius, "--tip-radius", "m"))
+    if args.tip == "cone":
+        if args.half_angle is None:
+            raise InputError("--half-angle is required for --tip cone (e.g. 45deg)")
+        kw["half_angle"] = float(as_si(args.half_angle, "--half-angle", "rad",
+                                       maximum=np.pi / 2, max_inclusive=False))
+    res = analyze_indentation(values["depth"], values["load"], tip=args.tip,
+                              unload_fraction=args.unload_fraction, **kw)
+    skin = skin_preset(args.skin_preset)
+    e_model = float(skin.effective_modulus(res.length_scale))
+    lo, hi = (float(v) for v in skin.modulus_band(res.length_scale))
+    payload = {**vars(res), "model_effective_modulus": e_model, "model_band": [lo, hi],
+               "inputs": {"file": str(args.file), "tip": args.tip, **kw,
+                          "skin_preset": skin.name}}
+    if args.format == "json":
+        emit_json(payload, argv)
+        return 0
+    print(f"tactile indentation: {args.file} ({args.tip} tip)")
+    print(f"  max depth {res.max_depth * 1e6:.4g} um at {res.max_load * 1e3:.4g} mN; length "
+          f"scale a = {res.length_scale * 1e6:.4g} um (Paper B Eq 8-9)")
+    print(f"  Oliver-Pharr (Paper B Eq 7): E* = {res.oliver_pharr_modulus / 1e3:.4g} kPa "
+          f"(unloading stiffness {res.unloading_stiffness:.4g} N/m)")
+    print(f"  Hertz fit of loading: E* = {res.hertz_modulus / 1e3:.4g} +- "
+          f"{res.hertz_modulus_se / 1e3:.2g} kPa (R^2 = {res.hertz_r_squared:.4f})")
+    print(f"  {skin.name}: E*_eff(a) = {e_model / 1e3:.4g} kPa, band {lo / 1e3:.4g}-"
+          f"{hi / 1e3:.4g} kPa")
+    return 0
+
+
+def _cmd_simulate(args, argv, emit_json, version):
+    from .fileio import write_atomic
+    from .measurement import simulate_recording
+
+    stick = [int(v) for v in args.stick_slip.split(",") if v.strip()] if args.stick_slip else []
+    sim = simulate_recording(strokes=args.strokes,
+                             friction_coefficient=float(as_si(args.friction, "--friction", "")),
+                             normal_load=float(as_si(args.load, "--load", "N")),
+                             stick_slip_strokes=stick, seed=args.seed)
+    sim.write_csv(args.output, force_unit=args.force_unit)
+    truth = Path(args.output).with_suffix(".truth.json")
+    write_atomic(truth, json.dumps({"towards": sim.towards, "strokes": [vars(s) for s in
+                                                                         sim.strokes]},
+                                   indent=2))
+    payload = {"output": str(args.output), "truth": str(truth), "samples": int(sim.time.size),
+               "strokes": len(sim.strokes)}
+    if args.format == "json":
+        emit_json(payload, argv)
+    else:
+        print(f"simulated {len(sim.strokes)} strokes ({sim.time[-1]:.1f} s) -> {args.output}; "
+              f"ground truth -> {truth}; analyse with: tactile analyze {args.output} "
+              f"--towards={sim.towards}")
+    return 0
+
+
+def add_measurement_parsers(sub, add_format):
+    """Add analyze, finger-profile, indentation and simulate to the ``tactile`` parser."""
+    an = sub.add_parser(
+        "analyze", help="load-cell recordings -> coefficients of friction per stroke",
+        description="Read recordings (CSV: time, Fx, Fy, Fz with units in the header), split "
+                    "them into strokes, leave out start and end transients and report per stroke "
+                    "mu (Eq 4.1, 2.1), Fz, the peak mu, dmu/dt and stick-slip; per file the mean "
+                    "and population SD (Paper E Eq 3); over three or more files the trend over "
+                    "repeats. Inputs are only read; outputs are written whole or not at all.")
+    an.add_argument("files", nargs="+", metavar="FILE")
+    an.add_argument("--output", metavar="DIR",
+                    help="write strokes.csv, analysis.json and a plot of mu(t) per file")
+    an.add_argument("--format", choices=("table", "json", "csv"), default="table")
+    an.add_argument("--towards", choices=("+x", "-x", "+y", "-y"),
+                    help="sensor axis the finger moves along towards the body, written with '=': "
+                         "--towards=-x (else the direction is 'unknown')")
+    an.add_argument("--direction", choices=("all", "towards", "away"), default="all",
+                    help="keep only strokes of one direction (Paper E uses 'towards')")
+    an.add_argument("--min-normal-load", default="0.1N", metavar="FORCE",
+                    help="samples below are excluded (default 0.1N)")
+    an.add_argument("--steady-trim", default="0.25", metavar="FRACTION",
+                    help="fraction of each stroke left out at each end (default 0.25)")
+    an.add_argument("--min-stroke-duration", default="0.3s", metavar="TIME")
+    an.add_argument("--stick-slip-min-drop", default="0.03", metavar="MU",
+                    help="smallest drop of mu counted as a slip (default 0.03)")
+    an.add_argument("--stick-slip-min-events", type=int, default=3)
+    an.add_argument("--adhesion-force", metavar="FORCE",
+                    help="predicted adhesion force: also report mu_real (Eq 4.3)")
+    an.add_argument("--delimiter", help="column separator (default: detected)")
+    an.add_argument("--time-column", default="time")
+    an.add_argument("--fx-column", default="Fx")
+    an.add_argument("--fy-column", default="Fy")
+    an.add_argument("--fz-column", default="Fz")
+    an.add_argument("--position-column", help="optional position column (default: 'position' "
+                                              "if present)")
+    an.add_argument("--force-unit", help="unit of force columns without one in the header (mN)")
+    an.add_argument("--time-unit", help="unit of a time column without one (ms)")
+    an.add_argument("--position-unit", help="unit of a position column without one (mm)")
+    an.add_argument("--allow-gaps", action="store_true", help="warn about gaps instead of failing")
+    an.add_argument("--allow-saturation", action="store_true",
+                    help="warn about saturated samples instead of failing")
+    an.add_argument("--progress", action="store_true", help="always show the progress bar")
+    an.set_defaults(func=_cmd_analyze, needs_emit=True)
+
+    fp = sub.add_parser(
+        "finger-profile", help="inkpad prints and replica widths -> a finger file",
+        description="Fit the inkpad law A0 = c F^n (Ch 3.2.1: n -> alpha = 2/n - 3, E*(1 N), C0, "
+                    "with standard errors) and the ridge density and half-width from replica "
+                    "ridge and furrow widths; write a finger file for tactile predict --finger.")
+    fp.add_argument("--inkpad", metavar="FILE", help="CSV with columns 'load [N]' and "
+                                                     "'area [mm^2]'")
+    fp.add_argument("--finger-radius", default="11mm", metavar="LENGTH",
+                    help="radius of curvature of the fingerpad (default 11mm)")
+    fp.add_argument("--ridge-widths", metavar="LIST|FILE",
+                    help="'300um,350um,400um' or a CSV with a 'ridge [um]' column")
+    fp.add_argument("--furrow-widths", metavar="LIST|FILE",
+                    help="'210um,245um,280um' or a CSV with a 'furrow [um]' column")
+    fp.add_argument("--micro-coefficient", default="5000",
+                    help="stratum-corneum C_i in SI (default 5000, Paper C Table 3)")
+    fp.add_argument("--micro-exponent", default="-0.7",
+                    help="stratum-corneum exponent gamma (default -0.7)")
+    fp.add_argument("--name", default="my-finger")
+    fp.add_argument("--output", metavar="FILE.toml", help="write the finger file")
+    add_format(fp)
+    fp.set_defaults(func=_cmd_finger_profile, needs_emit=True)
+
+    ind = sub.add_parser(
+        "indentation", help="load-displacement curve -> reduced modulus at a length scale",
+        description="Oliver-Pharr modulus from the unloading slope (Paper B Eq 7) and a Hertz "
+                    "fit of the loading curve, at the length scale of the tip (Eq 8-9), placed "
+                    "against E*_eff(a).")
+    ind.add_argument("file", metavar="FILE", help="CSV with 'depth [um]' and 'load [mN]'")
+    ind.add_argument("--tip", choices=("sphere", "cone", "berkovich"), default="sphere")
+    ind.add_argument("--tip-radius", metavar="LENGTH")
+    ind.add_argument("--half-angle", metavar="ANGLE", help="cone half-angle, e.g. 45deg")
+    ind.add_argument("--depth-column", default="depth")
+    ind.add_argument("--load-column", default="load")
+    ind.add_argument("--unload-fraction", type=float, default=0.25,
+                     help="top fraction of the unloading curve for the slope (default 0.25)")
+    ind.add_argument("--skin-preset", default="forearm-dry")
+    add_format(ind)
+    ind.set_defaults(func=_cmd_indentation, needs_emit=True)
+
+    si = sub.add_parser("simulate", help="write a simulated recording with its ground truth")
+    si.add_argument("--output", required=True, metavar="FILE.csv")
+    si.add_argument("--strokes", type=int, default=10)
+    si.add_argument("--friction", default="0.4", help="kinetic coefficient of friction")
+    si.add_argument("--load", default="1N")
+    si.add_argument("--stick-slip", default="", metavar="INDICES",
+                    help="strokes with stick-slip, e.g. 2,5")
+    si.add_argument("--force-unit", choices=("N", "mN"), default="N")
+    si.add_argument("--seed", type=int, default=None)
+    add_format(si)
+    si.set_defaults(func=_cmd_simulate, needs_emit=True)
