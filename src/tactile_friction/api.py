@@ -71,8 +71,9 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
         Load in the deformation term (Eq 3.9 as printed, or the total apparent load).
 
     With neither ``shear_strength`` nor ``shear_law`` the default calibration applies: the
-    least-squares shear strength over the thesis's dry-skin measurements
-    (:func:`tactile_friction.calibration.default_calibration`); its provenance is recorded in
+    shear-strength law with the lowest leave-one-out error on the thesis's dry-skin measurements
+    (:func:`tactile_friction.fitting.best_calibration`; with a ``loss_fraction`` other than the
+    default, the least-squares constant at that loss fraction); its provenance is recorded in
     ``result.inputs["calibration"]``.
     """
     tex = texture_preset(texture) if texture is not None else None
@@ -119,9 +120,15 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
     else:
         if shear_parameters:
             raise InputError(f"unexpected arguments: {', '.join(sorted(shear_parameters))}")
-        cal = default_calibration(float(np.mean(beta)))
-        tau = cal.shear_strength
-        calibration = cal.provenance
+        if loss_fraction is None:
+            from .fitting import best_calibration
+
+            best, calibration = best_calibration()
+            law = best.shear_law()
+        else:       # the best law was fitted at beta = 0.55: refit the constant at this beta
+            cal = default_calibration(float(np.mean(beta)))
+            tau = cal.shear_strength
+            calibration = cal.provenance
 
     heights = {}
     if tex is not None:
