@@ -113,6 +113,21 @@ def _cmd_predict(args, argv):
             min_inclusive=True),
         finger=args.finger, deformation_load=args.deformation_load, **kwargs, **law_params)
     d = result.to_dict()
+    if args.samples:
+        from .api import _resolve_finger
+        from .variability import prediction_band
+
+        inp = d["inputs"]
+        band = prediction_band(inp["tip_radius"], inp["spacing"], inp["normal_load"],
+                               samples=args.samples, seed=args.seed,
+                               shear_strength=inp.get("shear_strength") if inp["shear_law"]
+                               == "constant" else None,
+                               work_of_adhesion=inp["work_of_adhesion"],
+                               loss_fraction=inp["loss_fraction"],
+                               finger=_resolve_finger(args.finger))
+        d["friction_coefficient_band"] = {"median": float(band.median), "p05": float(band.p05),
+                                          "p95": float(band.p95), "samples": args.samples,
+                                          "seed": args.seed, "varied": list(band.parameters)}
     if args.format == "json":
         _emit_json(d, argv)
         return 0
@@ -137,6 +152,10 @@ def _cmd_predict(args, argv):
     print(_table(rows, title))
     if "calibration" in inp:
         print(f"  shear strength from the default calibration: {inp['calibration']}")
+    if "friction_coefficient_band" in d:
+        b = d["friction_coefficient_band"]
+        print(f"  population band ({b['samples']} draws, seed {b['seed']}): median "
+              f"{b['median']:.3f}, 5-95% {b['p05']:.3f}-{b['p95']:.3f}")
     print(f"  valid: {'yes' if d['valid'] else 'NO'}")
     for w in d["warnings"]:
         print(f"  - {w}")
@@ -407,6 +426,9 @@ def build_parser() -> argparse.ArgumentParser:
                                                             "(default 0.55)")
     p.add_argument("--finger", default="thesis-index",
                    help="fingerpad preset, or a finger file (.toml) from tactile finger-profile")
+    p.add_argument("--samples", type=int, default=0,
+                   help="Monte Carlo draws for a population band (median, 5-95%%) of mu")
+    p.add_argument("--seed", type=int, default=None, help="seed of the Monte Carlo draws")
     p.add_argument("--deformation-load", choices=("applied", "apparent"), default="applied",
                    help="load in the deformation term: F as printed in Eq 3.9 (default) or "
                         "the total apparent load")
@@ -470,6 +492,10 @@ def build_parser() -> argparse.ArgumentParser:
     from .cli_measurement import add_measurement_parsers
 
     add_measurement_parsers(sub, _add_format)
+
+    from .cli_design import add_design_parsers
+
+    add_design_parsers(sub, _add_format)
 
     ps = sub.add_parser("presets", help="list the bundled textures, fingers and skin presets")
     _add_format(ps)

@@ -126,7 +126,7 @@ def load_fit_data(path, *, texture: str | None = None, skin: str = "normal") -> 
     skin : str
         Skin state of points without one.
     """
-    from .measurement.io import MeasurementFileError, _HEADER, _scale
+    from .measurement.io import _HEADER, MeasurementFileError, _scale
 
     p = Path(path)
     if not p.is_file():

@@ -1,0 +1,227 @@
+"""Parameter sweeps of the fingerpad-on-texture chain into an xarray Dataset (``tactile sweep``).
+
+Every swept input is a dimension (its values the coordinate, SI); the grid is their outer
+product. The grid is evaluated in chunks of at most ``chunk_points`` points, so that the
+temporaries of one evaluation stay bounded (about 0.5 kB per point in a chunk) and only the
+result arrays grow with the grid (about 150 B per point); each chunk is one task, run in
+process with a progress bar or on a dask scheduler (``"threads"``, ``"processes"``,
+``"synchronous"``, or the address of a ``dask.distributed`` scheduler). Every result field of
+:class:`~tactile_friction.models.finger_on_texture.FingerTextureResult` becomes a variable,
+with ``valid`` and ``validity_flags``; with ``samples`` > 0 a Monte Carlo band (median, 5% and
+95%) of mu over the population (:mod:`tactile_friction.variability`) is added per point.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from . import __version__
+from .bodies.condition import skin_condition
+from .bodies.finger import Fingerpad, finger_preset
+from .models.finger_on_texture import FingerTextureResult, finger_on_texture
+from .units import InputError
+from .validity import is_valid
+
+__all__ = ["SWEEPABLE", "plot_sweep", "sweep"]
+
+#: inputs that can be swept, with their units ("skin" is categorical)
+SWEEPABLE = {"tip_radius": "m", "spacing": "m", "normal_load": "N", "work_of_adhesion": "N/m",
+             "shear_strength": "Pa", "loss_fraction": "1", "skin": ""}
+_FIELDS = [f.name for f in dataclasses.fields(FingerTextureResult)
+           if f.name not in ("validity_flags", "inputs")]
+_UNITS = FingerTextureResult.units()
+
+
+def _inputs(axes, fixed, index_arrays):
+    """Model inputs for flat grid indices, one array per input (others fixed)."""
+    vals = dict(fixed)
+    for (name, coord), idx in zip(axes.items(), index_arrays, strict=True):
+        vals[name] = np.asarray(coord)[idx]
+    if "skin" in vals:
+        skins = np.asarray(vals.pop("skin"))
+        if "work_of_adhesion" not in axes:
+            lookup = {s: skin_condition(s).work_of_adhesion for s in np.unique(skins)}
+            vals["work_of_adhesion"] = np.vectorize(lookup.get, otypes=[float])(skins)
+    return vals
+
+
+def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed):
+    flat = np.arange(start, stop)
+    idx = np.unravel_index(flat, shape)
+    v = _inputs(axes, fixed, idx)
+    tau = v.get("shear_strength")
+    res = finger_on_texture(v["tip_radius"], v["spacing"], v["normal_load"],
+                            work_of_adhesion=v.get("work_of_adhesion", 0.020),
+                            shear_strength=tau, shear_law=None if tau is not None else law,
+                            loss_fraction=v.get("loss_fraction", 0.55), finger=finger)
+    n = stop - start
+    out = {f: np.broadcast_to(np.asarray(getattr(res, f), dtype=float), (n,)).copy()
+           for f in _FIELDS}
+    out["validity_flags"] = np.broadcast_to(res.validity_flags, (n,)).astype(np.int16)
+    if samples:
+        from .variability import VARIABLE_INPUTS, prediction_band
+
+        # inputs that are swept (or set by the skin state) are not drawn
+        swept = set(axes) | set(fixed)
+        if "skin" in swept:
+            swept.add("work_of_adhesion")
+        varying = tuple(p for p in VARIABLE_INPUTS if p not in swept)
+        band = prediction_band(v["tip_radius"], v["spacing"], v["normal_load"], samples=samples,
+                               seed=np.random.default_rng([seed, start]) if seed is not None
+                               else None, parameters=varying, shear_strength=tau,
+                               shear_law=None if tau is not None else law,
+                               work_of_adhesion=v.get("work_of_adhesion", 0.020),
+                               loss_fraction=v.get("loss_fraction", 0.55), finger=finger)
+        out["friction_coefficient_p05"] = np.broadcast_to(band.p05, (n,)).copy()
+        out["friction_coefficient_p50"] = np.broadcast_to(band.median, (n,)).copy()
+        out["friction_coefficient_p95"] = np.broadcast_to(band.p95, (n,)).copy()
+    return start, stop, out
+
+
+def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
+          progress: bool = False, scheduler: str | None = None, samples: int = 0, seed=None,
+          finger: Fingerpad | str = "thesis-index", shear_law=None):
+    """Evaluate the chain on the outer product of ``axes`` (see the module docstring).
+
+    Parameters
+    ----------
+    axes : dict
+        name -> 1-D values (SI; ``skin`` takes names). Names from :data:`SWEEPABLE`;
+        ``tip_radius``, ``spacing`` and ``normal_load`` must each be an axis or in ``fixed``.
+    fixed : dict, optional
+        name -> scalar for inputs that are not swept.
+    chunk_points : int
+        Largest number of grid points evaluated at once.
+    progress : bool
+        Show a progress bar (in-process evaluation).
+    scheduler : str, optional
+        A dask scheduler name or a distributed scheduler address; None evaluates in process.
+    samples : int
+        Monte Carlo draws per point for the population band (0: none).
+    seed : int, optional
+        Seed of the Monte Carlo draws (reproducible sweeps).
+    finger : Fingerpad or str
+        The fingerpad.
+    shear_law : ShearLaw, optional
+        Used when ``shear_strength`` is neither swept nor fixed; the best calibration otherwise.
+
+    Returns
+    -------
+    xarray.Dataset
+    """
+    import xarray as xr
+
+    fixed = dict(fixed or {})
+    unknown = (set(axes) | set(fixed)) - set(SWEEPABLE)
+    if unknown:
+        raise InputError(f"cannot sweep {', '.join(sorted(unknown))}: expected "
+                         f"{', '.join(SWEEPABLE)}")
+    for need in ("tip_radius", "spacing", "normal_load"):
+        if need not in axes and need not in fixed:
+            raise InputError(f"{need} must be swept or fixed")
+    if chunk_points < 1:
+        raise InputError(f"chunk_points = {chunk_points} is out of range: expected >= 1")
+    axes = {k: (np.asarray(v) if k == "skin" else np.asarray(v, dtype=float)) for k, v in
+            axes.items()}
+    for k, v in axes.items():
+        if v.ndim != 1 or v.size == 0:
+            raise InputError(f"{k}: a sweep axis needs a non-empty 1-D list of values")
+    fp = finger_preset(finger) if isinstance(finger, str) else finger
+    law = shear_law
+    provenance = None
+    if "shear_strength" not in axes and "shear_strength" not in fixed and law is None:
+        from .fitting import best_calibration
+
+        best, provenance = best_calibration()
+        law = best.shear_law()
+    shape = tuple(v.size for v in axes.values())
+    total = math.prod(shape)
+    bounds = [(s, min(s + chunk_points, total)) for s in range(0, total, chunk_points)]
+    arrays: dict[str, np.ndarray] = {}
+
+    def store(start, stop, out):
+        for k, v in out.items():
+            if k not in arrays:
+                arrays[k] = np.empty(total, dtype=v.dtype)
+            arrays[k][start:stop] = v
+
+    if scheduler is None:
+        from tqdm import tqdm
+
+        for s, e in tqdm(bounds, desc="tactile sweep", unit="chunk", disable=not progress):
+            store(*_chunk(axes, fixed, shape, s, e, law, fp, samples, seed))
+    else:
+        import dask
+
+        tasks = [dask.delayed(_chunk)(axes, fixed, shape, s, e, law, fp, samples, seed)
+                 for s, e in bounds]
+        if scheduler in ("threads", "processes", "synchronous", "single-threaded"):
+            results = dask.compute(*tasks, scheduler=scheduler)
+        else:
+            from dask.distributed import Client
+
+            with Client(scheduler) as client:
+                results = client.compute(tasks, sync=True)
+        for r in results:
+            store(*r)
+    dims = list(axes)
+    coords = {k: (k, v, {"units": SWEEPABLE[k]} if SWEEPABLE[k] else {}) for k, v in
+              axes.items()}
+    data_vars = {}
+    for k, v in arrays.items():
+        unit = _UNITS.get(k, "1")
+        data_vars[k] = (dims, v.reshape(shape), {"units": unit})
+    ds = xr.Dataset(data_vars, coords=coords)
+    ds["valid"] = (dims, is_valid(arrays["validity_flags"]).reshape(shape).astype(np.int8),
+                   {"units": "1", "description": "1 where no model assumption is violated"})
+    ds.attrs.update({"title": "tactile-friction sweep of the fingerpad on a regular texture",
+                     "model": "Thesis Ch 3 / Paper C: Eq 3.2-3.9",
+                     "tactile_friction_version": __version__, "finger": fp.name,
+                     "fixed": repr({k: v for k, v in fixed.items()}),
+                     "calibration": provenance or "given", "samples": samples,
+                     "seed": "none" if seed is None else str(seed)})
+    return ds
+
+
+def plot_sweep(ds, x: str, y: str, *, select: dict | None = None) -> bytes:
+    """PNG heatmaps of mu and its adhesion / deformation split over (x, y), invalid masked."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    sel = {d: 0 for d in ds.dims if d not in (x, y)}
+    sel.update(select or {})
+    sub = ds.isel({k: v for k, v in sel.items() if isinstance(v, int)})
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), sharey=True)
+    xs, ys = sub[x].values, sub[y].values
+    for ax, (var, title) in zip(axes, (("friction_coefficient", "mu"),
+                                       ("adhesion_friction_coefficient", "adhesion part"),
+                                       ("deformation_friction_coefficient", "deformation part")),
+                                strict=True):
+        z = sub[var].transpose(y, x).values
+        ok = sub["valid"].transpose(y, x).values.astype(bool)
+        mesh = ax.pcolormesh(xs, ys, np.where(ok, z, np.nan), shading="auto", cmap="viridis")
+        ax.contourf(xs, ys, (~ok).astype(float), levels=[0.5, 1.5], colors="none",
+                    hatches=["///"])
+        cs = ax.contour(xs, ys, np.where(ok, z, np.nan), colors="w", linewidths=0.6)
+        ax.clabel(cs, fontsize=7)
+        fig.colorbar(mesh, ax=ax, label=f"{title} [-]")
+        ax.set_title(f"{title} (hatched: outside the validity domain)", fontsize=9)
+        if np.all(xs > 0) and xs.max() / xs.min() > 20:
+            ax.set_xscale("log")
+        ax.set_xlabel(f"{x} [{ds[x].attrs.get('units', '')}]")
+    if np.all(ys > 0) and ys.max() / ys.min() > 20:
+        axes[0].set_yscale("log")
+    axes[0].set_ylabel(f"{y} [{ds[y].attrs.get('units', '')}]")
+    fixed = ", ".join(f"{k} = {sub[k].values!s}" for k in sel if k in sub.coords)
+    fig.suptitle(f"Fingerpad on texture sweep{' at ' + fixed if fixed else ''}", fontsize=10)
+    import io
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
+    plt.close(fig)
+    return buf.getvalue()

@@ -1,0 +1,210 @@
+"""Population and skin-state variability: Monte Carlo bands and global sensitivity.
+
+The spread of each input is kept as data (``data/variability.csv``, every row with its
+source). :func:`sample_inputs` draws them reproducibly (a seed or a numpy Generator);
+:func:`prediction_band` evaluates the fingerpad-on-texture chain over the draws (vectorised:
+samples x points in one array) and returns the median and the 5-95% band; :func:`sensitivity`
+ranks the inputs by their Sobol indices (SALib, Saltelli sampling).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from functools import cache
+
+import numpy as np
+
+from .bodies.finger import Fingerpad, finger_preset
+from .data import read_table
+from .models.finger_on_texture import finger_on_texture
+from .units import InputError
+
+__all__ = ["Band", "VARIABLE_INPUTS", "prediction_band", "sample_inputs", "sensitivity"]
+
+
+@cache
+def _table():
+    return {r["parameter"]: (r["kind"], float(r["low"]), float(r["high"]), r["source"])
+            for r in read_table("variability")}
+
+
+VARIABLE_INPUTS = tuple(_table())
+
+
+def _draw(kind, lo, hi, u):
+    if kind == "uniform":
+        return lo + (hi - lo) * u
+    if kind in ("loguniform", "factor_loguniform"):
+        return np.exp(np.log(lo) + (np.log(hi) - np.log(lo)) * u)
+    raise InputError(f"unknown distribution kind {kind!r}")
+
+
+def _transform(unit_samples: dict, finger: Fingerpad) -> dict:
+    """Unit-interval samples -> physical values (factors applied to the finger's nominal)."""
+    out = {}
+    for name, u in unit_samples.items():
+        kind, lo, hi, _ = _table()[name]
+        v = _draw(kind, lo, hi, u)
+        if kind == "factor_loguniform":
+            v = v * getattr(finger, name)
+        out[name] = v
+    return out
+
+
+def sample_inputs(n: int, *, seed=None, parameters=VARIABLE_INPUTS,
+                  finger: Fingerpad | str = "thesis-index") -> dict:
+    """Draw ``n`` sets of the variable inputs (independent, per ``data/variability.csv``).
+
+    Parameters
+    ----------
+    n : int
+        Number of draws (>= 1).
+    seed : int or numpy.random.Generator, optional
+        Reproducible draws.
+    parameters : tuple of str
+        Which inputs vary (the others keep their nominal values).
+    finger : Fingerpad or str
+        Nominal finger for the factor distributions.
+    """
+    if n < 1:
+        raise InputError(f"samples = {n} is out of range: expected >= 1")
+    unknown = set(parameters) - set(VARIABLE_INPUTS)
+    if unknown:
+        raise InputError(f"unknown variable inputs: {', '.join(sorted(unknown))} (expected "
+                         f"{', '.join(VARIABLE_INPUTS)})")
+    fp = finger_preset(finger) if isinstance(finger, str) else finger
+    rng = np.random.default_rng(seed)
+    return _transform({p: rng.random(n) for p in parameters}, fp)
+
+
+def _evaluate(samples: dict, tip_radius, spacing, normal_load, shear_law, shear_strength,
+              finger: Fingerpad, work_of_adhesion, loss_fraction):
+    """mu for every draw (axis 0) and point (remaining axes), vectorised."""
+    n = len(next(iter(samples.values())))
+    col = (slice(None),) + (None,) * max(np.ndim(np.broadcast(tip_radius, spacing,
+                                                              normal_load)), 0)
+
+    def per_draw(name, nominal):
+        v = samples.get(name)
+        return nominal if v is None else np.asarray(v)[col]
+
+    # finger geometry varies per draw: the chain takes scalars for the finger, so the finger
+    # fields enter through their closed forms (Eq 3.2-3.6) by scaling the texture inputs:
+    # evaluate draws in one vectorised call with per-draw fingers built from arrays
+    out = np.empty((n,) + np.broadcast(tip_radius, spacing, normal_load).shape)
+    fields = ("radius", "area_exponent", "modulus_at_1N", "micro_coefficient")
+    varying = [f for f in fields + ("ridge_area_ratio",) if f in samples]
+    if not varying:
+        res = finger_on_texture(tip_radius, spacing, normal_load,
+                                work_of_adhesion=per_draw("work_of_adhesion", work_of_adhesion),
+                                shear_strength=shear_strength, shear_law=shear_law,
+                                loss_fraction=per_draw("loss_fraction", loss_fraction),
+                                finger=finger)
+        return np.broadcast_to(res.friction_coefficient, out.shape)
+    for i in range(n):       # one vectorised chain evaluation per finger drawn
+        kw = {f: float(samples[f][i]) for f in fields if f in samples}
+        if "ridge_area_ratio" in samples:
+            kw["ridge_half_width"] = float(samples["ridge_area_ratio"][i]) / (
+                2 * finger.ridge_density)
+        fp = replace(finger, **kw)
+        w = work_of_adhesion if "work_of_adhesion" not in samples else samples[
+            "work_of_adhesion"][i]
+        b = loss_fraction if "loss_fraction" not in samples else samples["loss_fraction"][i]
+        out[i] = finger_on_texture(tip_radius, spacing, normal_load, work_of_adhesion=w,
+                                   shear_strength=shear_strength, shear_law=shear_law,
+                                   loss_fraction=b, finger=fp).friction_coefficient
+    return out
+
+
+@dataclass(frozen=True)
+class Band:
+    """Median and 5-95% band of a prediction over the population."""
+
+    median: np.ndarray
+    p05: np.ndarray
+    p95: np.ndarray
+    samples: int
+    seed: object
+    parameters: tuple[str, ...]
+
+
+def _default_law(shear_strength, shear_law):
+    if shear_strength is None and shear_law is None:
+        from .fitting import best_calibration
+
+        return best_calibration()[0].shear_law()
+    return shear_law
+
+
+def prediction_band(tip_radius, spacing, normal_load, *, samples: int = 1000, seed=None,
+                    parameters=VARIABLE_INPUTS, shear_strength=None, shear_law=None,
+                    work_of_adhesion=0.020, loss_fraction=0.55,
+                    finger: Fingerpad | str = "thesis-index") -> Band:
+    """Median and 5-95% band of mu over the population (Monte Carlo, reproducible with ``seed``).
+
+    Parameters
+    ----------
+    tip_radius, spacing, normal_load : array_like
+        Texture and load [m, m, N] (broadcast together).
+    samples : int
+        Monte Carlo draws.
+    seed : int or numpy.random.Generator, optional
+        For reproducible bands.
+    parameters : tuple of str
+        The inputs that vary (``VARIABLE_INPUTS`` by default).
+    shear_strength, shear_law : optional
+        As in :func:`tactile_friction.models.finger_on_texture`; the best calibration if both
+        are None.
+    work_of_adhesion, loss_fraction : float
+        Nominal values of the inputs that do not vary.
+    finger : Fingerpad or str
+        Nominal finger.
+    """
+    fp = finger_preset(finger) if isinstance(finger, str) else finger
+    law = _default_law(shear_strength, shear_law)
+    draws = sample_inputs(samples, seed=seed, parameters=parameters, finger=fp)
+    mu = _evaluate(draws, tip_radius, spacing, normal_load, law, shear_strength, fp,
+                   work_of_adhesion, loss_fraction)
+    p05, p50, p95 = np.nanpercentile(mu, [5, 50, 95], axis=0)
+    return Band(p50, p05, p95, samples, seed, tuple(parameters))
+
+
+def sensitivity(tip_radius, spacing, normal_load, *, base_samples: int = 256, seed=0,
+                parameters=VARIABLE_INPUTS, shear_strength=None, shear_law=None,
+                work_of_adhesion=0.020, loss_fraction=0.55,
+                finger: Fingerpad | str = "thesis-index") -> list[dict]:
+    """Sobol indices of mu at one texture and load (SALib), ranked by total effect.
+
+    Parameters
+    ----------
+    tip_radius, spacing, normal_load : float
+        The texture and load [m, m, N].
+    base_samples : int
+        N of the Saltelli design (N (2D + 2) evaluations; a power of 2).
+    seed : int
+        Seed of the Sobol sequence scrambling.
+    parameters, shear_strength, shear_law, work_of_adhesion, loss_fraction, finger
+        As for :func:`prediction_band`.
+
+    Returns
+    -------
+    list of dict
+        Per input: ``parameter``, ``S1``, ``S1_conf``, ``ST``, ``ST_conf``, ``source``; sorted by
+        ``ST`` descending.
+    """
+    from SALib.analyze import sobol as sobol_analyze
+    from SALib.sample import sobol as sobol_sample
+
+    fp = finger_preset(finger) if isinstance(finger, str) else finger
+    law = _default_law(shear_strength, shear_law)
+    names = list(parameters)
+    problem = {"num_vars": len(names), "names": names, "bounds": [[0.0, 1.0]] * len(names)}
+    u = sobol_sample.sample(problem, base_samples, calc_second_order=False, seed=seed)
+    draws = _transform({n: u[:, i] for i, n in enumerate(names)}, fp)
+    y = _evaluate(draws, float(tip_radius), float(spacing), float(normal_load), law,
+                  shear_strength, fp, work_of_adhesion, loss_fraction).ravel()
+    res = sobol_analyze.analyze(problem, y, calc_second_order=False, seed=seed)
+    out = [{"parameter": n, "S1": float(res["S1"][i]), "S1_conf": float(res["S1_conf"][i]),
+            "ST": float(res["ST"][i]), "ST_conf": float(res["ST_conf"][i]),
+            "source": _table()[n][3]} for i, n in enumerate(names)]
+    return sorted(out, key=lambda d: -d["ST"])
