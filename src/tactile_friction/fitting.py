@@ -35,7 +35,7 @@ from .bodies.texture import texture_preset
 from .data import read_table
 from .friction import ConstantShear, PressureDependentShear, ViscousFilmShear
 from .models.finger_on_texture import finger_on_texture
-from .units import InputError, as_si
+from .units import InputError
 
 __all__ = ["FitData", "FitResult", "LAWS", "LawFit", "best_calibration", "compare_laws",
            "fit_law", "load_fit_data", "thesis_fit_data"]
@@ -385,8 +385,3 @@ def best_calibration() -> tuple[LawFit, str]:
                   f"textures of Thesis Ch 4.2 (beta = 0.55, W12 = 20 mN/m); best of "
                   f"{', '.join(f.name for f in res.laws)} by leave-one-out error "
                   f"({best.loo_mean_abs_relative_error:.1%}); see 'tactile fit'")
-
-
-def as_fit_quantity(text, name, unit):
-    """Helper for the command line: a quantity in SI."""
-    return as_si(text, name, unit)

@@ -13,13 +13,12 @@ does); the objects, the model chains and the command line reject NaN with an err
 
 from __future__ import annotations
 
-import math
 from functools import lru_cache
 from typing import Any
 
 import numpy as np
 
-__all__ = ["InputError", "as_si", "check_array", "format_range", "parse_range", "ureg"]
+__all__ = ["InputError", "as_si", "check_array", "format_range", "lookup", "parse_range", "ureg"]
 
 
 class InputError(ValueError):
@@ -176,6 +175,15 @@ def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
     return arr
 
 
+def lookup(table: dict, name: str, parameter: str):
+    """``table[name]``, or an :class:`InputError` naming the parameter and the valid names."""
+    try:
+        return table[name]
+    except KeyError:
+        raise InputError(f"{parameter} = {name!r} is unknown: expected one of "
+                         f"{', '.join(table)}") from None
+
+
 def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
                 log: bool | None = None) -> np.ndarray:
     """Parse ``START:STOP[:COUNT]`` (each with its unit) into an array of SI values.
@@ -210,11 +218,3 @@ def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
     if log:
         return np.geomspace(start, stop, count)
     return np.linspace(start, stop, count)
-
-
-def is_finite_scalar(x: Any) -> bool:
-    """True when ``x`` is a finite real number."""
-    try:
-        return math.isfinite(float(x))
-    except (TypeError, ValueError):
-        return False

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..data import read_table
 from ..skin.powerlaw import PowerLaw
-from ..units import InputError, as_si
+from ..units import InputError, as_si, lookup
 
 __all__ = ["FINGER_PRESETS", "Fingerpad", "finger_preset"]
 
@@ -139,8 +139,4 @@ FINGER_PRESETS: dict[str, Fingerpad] = {
 
 def finger_preset(name: str) -> Fingerpad:
     """A bundled fingerpad by name (``thesis-index``)."""
-    try:
-        return FINGER_PRESETS[name]
-    except KeyError:
-        raise InputError(f"finger = {name!r} is unknown: expected one of "
-                         f"{', '.join(FINGER_PRESETS)}") from None
+    return lookup(FINGER_PRESETS, name, "finger")

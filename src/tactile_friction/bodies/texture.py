@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..data import read_table
-from ..units import InputError, as_si
+from ..units import as_si, lookup
 
 __all__ = ["TEXTURE_PRESETS", "Texture", "texture_preset"]
 
@@ -64,8 +64,4 @@ TEXTURE_PRESETS: dict[str, Texture] = {
 
 def texture_preset(name: str) -> Texture:
     """A bundled texture by name (``R5-L50``, ``m3``, ``TPU2`` ...)."""
-    try:
-        return TEXTURE_PRESETS[name]
-    except KeyError:
-        raise InputError(f"texture = {name!r} is unknown: expected one of "
-                         f"{', '.join(TEXTURE_PRESETS)}") from None
+    return lookup(TEXTURE_PRESETS, name, "texture")

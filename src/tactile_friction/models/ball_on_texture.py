@@ -14,9 +14,9 @@ import numpy as np
 from ..contact.hertz import hertz_contact_radius, reduced_modulus
 from ..contact.jkr import apparent_load, pull_off_force
 from ..data import read_table
+from ..results import ResultMixin, quantity_field
 from ..units import check_array
 from ..validity import LIMITS, flag
-from ._result import ResultMixin, quantity_field
 
 __all__ = ["BALL_ON_DISK", "BallTextureResult", "ball_contact_ratio_closed_form",
            "ball_on_texture", "ball_relative_indentation_closed_form"]

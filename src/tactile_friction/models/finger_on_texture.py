@@ -28,9 +28,9 @@ import numpy as np
 from ..bodies.finger import Fingerpad, finger_preset
 from ..contact.jkr import apparent_load, pull_off_force
 from ..friction import ShearLaw
+from ..results import ResultMixin, quantity_field
 from ..units import InputError, check_array
 from ..validity import LIMITS, flag
-from ._result import ResultMixin, quantity_field
 
 __all__ = ["FingerTextureResult", "contact_ratio_closed_form", "finger_on_texture",
            "relative_indentation_closed_form"]

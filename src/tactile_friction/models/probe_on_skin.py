@@ -30,11 +30,11 @@ import numpy as np
 from scipy import integrate
 
 from ..contact.jkr import apparent_load, pull_off_force
+from ..results import ResultMixin, quantity_field
 from ..skin.powerlaw import PowerLaw
 from ..skin.skin import LayeredSkin, skin_preset
 from ..units import InputError, check_array
 from ..validity import flag
-from ._result import ResultMixin, quantity_field
 
 __all__ = [
     "DEFAULT_FEATURE_DENSITY", "DEFAULT_ROUGHNESS_RZ", "ProbeResult", "THESIS_CH23_LAWS",

@@ -8,8 +8,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..data import read_table
-from ..units import InputError, as_si
-from ..validity import LIMITS, describe, flag, is_valid
+from ..results import ResultMixin, quantity_field
+from ..units import InputError, as_si, lookup
+from ..validity import LIMITS, flag
 from .layered import layered_contact, layered_effective_modulus, layered_local_exponent
 from .powerlaw import PowerLaw, fit_power_law
 
@@ -17,7 +18,7 @@ __all__ = ["LayeredSkin", "SkinContact", "SKIN_PRESETS", "skin_preset"]
 
 
 @dataclass(frozen=True)
-class SkinContact:
+class SkinContact(ResultMixin):
     """Sphere on layered skin (Paper B Fig 8). Arrays broadcast over radius and load.
 
     Attributes
@@ -28,28 +29,18 @@ class SkinContact:
         delta = a^2/R [m].
     effective_modulus : numpy.ndarray
         E*_eff(a) [Pa].
+    relative_indentation : numpy.ndarray
+        a/R [-].
     validity_flags : numpy.ndarray
         Bit mask of :data:`tactile_friction.validity.LIMITS`.
     """
 
-    contact_radius: np.ndarray
-    indentation: np.ndarray
-    effective_modulus: np.ndarray
-    relative_indentation: np.ndarray
-    validity_flags: np.ndarray
-
-    @property
-    def valid(self):
-        """True where no model assumption is violated."""
-        return is_valid(self.validity_flags)
-
-    @property
-    def warnings(self):
-        """Reasons per result (a list for a scalar result, nested lists for arrays)."""
-        f = np.asarray(self.validity_flags)
-        if f.ndim == 0:
-            return describe(int(f))
-        return [describe(int(v)) for v in f.ravel()]
+    contact_radius: np.ndarray = quantity_field("m", "a")
+    indentation: np.ndarray = quantity_field("m", "delta = a^2/R")
+    effective_modulus: np.ndarray = quantity_field("Pa", "E*_eff(a)")
+    relative_indentation: np.ndarray = quantity_field("1", "a/R")
+    validity_flags: np.ndarray = quantity_field("1", "bit mask of validity.LIMITS")
+    inputs: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -123,7 +114,8 @@ class LayeredSkin:
         rel = a / r
         flags = flag("hertz_accuracy", d / r > LIMITS["hertz_accuracy"].value)
         flags |= flag("relative_indentation", rel >= LIMITS["relative_indentation"].value)
-        return SkinContact(a, d, e, rel, flags)
+        return SkinContact(a, d, e, rel, flags, {"radius": r, "normal_load": f,
+                                                 "skin": self.name})
 
     def modulus_band(self, length_scale):
         """Envelope (min, max) of E*_eff(a) over every combination of the range extremes [Pa].
@@ -180,8 +172,4 @@ SKIN_PRESETS: dict[str, LayeredSkin] = _load_presets()
 
 def skin_preset(name: str) -> LayeredSkin:
     """A bundled layered-skin preset by name (``forearm-dry``, ``forearm-wet``)."""
-    try:
-        return SKIN_PRESETS[name]
-    except KeyError:
-        raise InputError(f"skin_preset = {name!r} is unknown: expected one of "
-                         f"{', '.join(sorted(SKIN_PRESETS))}") from None
+    return lookup(SKIN_PRESETS, name, "skin_preset")

@@ -6,7 +6,7 @@ import dataclasses
 
 import numpy as np
 
-from ..validity import describe, is_valid
+from .validity import describe, is_valid
 
 __all__ = ["ResultMixin", "quantity_field"]
 
