@@ -205,3 +205,14 @@ def test_cli_fit_sweep_design_json(tmp_path):
                        "--format", "json").stdout)
     band = p["friction_coefficient_band"]
     assert band["p05"] < band["median"] < band["p95"]
+
+
+def test_sweep_on_a_distributed_scheduler_by_address():
+    distributed = pytest.importorskip("distributed")
+    axes = {"tip_radius": [2e-6, 5e-6], "spacing": [20e-6, 50e-6, 100e-6]}
+    local = sweep(axes, {"normal_load": 1.0})
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster:
+        remote = sweep(axes, {"normal_load": 1.0}, scheduler=cluster.scheduler_address,
+                       chunk_points=2)
+    np.testing.assert_array_equal(local["friction_coefficient"], remote["friction_coefficient"])
