@@ -138,3 +138,18 @@ def test_single_bad_cell_is_located(tmp_path, n, bad):
     with pytest.raises(MeasurementFileError) as err:
         read_recording(p)
     assert err.value.line == k + 2
+
+
+def test_hydration_column_is_read_and_reported(tmp_path):
+    from tactile_friction.measurement import AnalysisOptions, analyze_recording
+
+    sim = simulate_recording(strokes=2, seed=1)
+    lines = ["time [s],Fx [N],Fy [N],Fz [N],hydration [AU]"] + [
+        f"{t:.2f},{x:.6g},{y:.6g},{z:.6g},{42 + (i % 3)}" for i, (t, x, y, z) in enumerate(
+            zip(sim.time, sim.fx, sim.fy, sim.fz, strict=True))]
+    rec = read_recording(write(tmp_path, "\n".join(lines)))
+    assert rec.hydration is not None and rec.hydration.min() == 42
+    an = analyze_recording(rec, AnalysisOptions(towards="-x"))
+    assert 42 < an.hydration < 44 and an.as_json()["hydration"] == an.hydration
+    plain = read_recording(sim.write_csv(tmp_path / "p.csv"))
+    assert plain.hydration is None

@@ -94,7 +94,8 @@ def _cmd_analyze(args, argv, emit_json, version):
             mus = np.array([s.friction_coefficient for s in kept])
             an = type(an)(an.path, kept, float(mus.mean()) if mus.size else float("nan"),
                           population_sd(mus), an.duration, an.samples, an.excluded_samples,
-                          an.warnings + ((f"only '{args.direction}' strokes kept",)))
+                          an.warnings + ((f"only '{args.direction}' strokes kept",)),
+                          an.hydration)
         analyses.append(an)
     if errors:
         for e in errors:
@@ -133,7 +134,8 @@ def _cmd_analyze(args, argv, emit_json, version):
             print(f"{an.path}: mu = {an.friction_coefficient:.3f} (population SD "
                   f"{an.friction_coefficient_sd:.3f}, Paper E Eq 3) over {len(an.strokes)} "
                   f"strokes; {an.duration:.1f} s, {an.excluded_samples} samples below "
-                  f"{aopts.min_normal_load:g} N excluded")
+                  f"{aopts.min_normal_load:g} N excluded"
+                  + (f"; hydration {an.hydration:.0f} AU" if an.hydration is not None else ""))
             print(f"  {'#':>3} {'dir':>7} {'steady window [s]':>19} {'mu':>6} {'peak':>6} "
                   f"{'Fz [N]':>13} {'dmu/dt':>7} {'stick-slip':>16}")
             for s in an.strokes:

@@ -2,7 +2,8 @@
 
 The canonical recording is a CSV file with a header row naming ``time``, ``Fx``, ``Fy`` and
 ``Fz`` with their units in brackets (``time [s],Fx [N],Fy [N],Fz [N]``; ``[mN]`` and ``[ms]``
-are honoured), optionally a ``position`` column (``position [mm]``). Lines starting with ``#``
+are honoured), optionally a ``position`` column (``position [mm]``) and a ``hydration`` column
+(Corneometer readings in arbitrary units, ``hydration [AU]``, Ch 4.1.2). Lines starting with ``#``
 and blank lines are ignored (and still counted, so that errors give the line number as an
 editor shows it). Other layouts are read through :class:`ReaderOptions` (column names,
 delimiter, units for columns whose header carries none).
@@ -54,6 +55,9 @@ class ReaderOptions:
         Header names of the columns (matched case-insensitively, without the unit).
     position_column : str or None
         Name of an optional sliding-position column; ``"auto"`` uses ``position`` if present.
+    hydration_column : str or None
+        Name of an optional Corneometer column (arbitrary units, no unit needed);
+        ``"auto"`` uses ``hydration`` if present.
     units : dict
         Units for columns whose header has none, e.g. ``{"Fz": "mN", "time": "ms"}``
         (keys: time, Fx, Fy, Fz, position).
@@ -73,6 +77,7 @@ class ReaderOptions:
     fy_column: str = "Fy"
     fz_column: str = "Fz"
     position_column: str | None = "auto"
+    hydration_column: str | None = "auto"
     units: dict = field(default_factory=dict)
     gap_factor: float = 1.5
     allow_gaps: bool = False
@@ -91,6 +96,7 @@ class Recording:
     fz: np.ndarray
     position: np.ndarray | None = None
     warnings: tuple[str, ...] = ()
+    hydration: np.ndarray | None = None       # Corneometer units (AU), Ch 4.1.2
 
     @property
     def sample_interval(self) -> float:
@@ -190,7 +196,10 @@ def read_columns(path, columns: dict[str, tuple[str, str]], *, delimiter: str | 
                                        f"it in brackets, e.g. '{name} [{target}]', or give its "
                                        f"unit as an option")
         where[key] = idx
-        scales[key] = _scale(unit, target, path, header_line, name) if unit else 1.0
+        if target in ("", "1"):
+            scales[key] = 1.0       # arbitrary units (Corneometer AU): any label accepted
+        else:
+            scales[key] = _scale(unit, target, path, header_line, name) if unit else 1.0
     data_index = np.array(content[1:], dtype=np.int64)
     if data_index.size < 2:
         raise MeasurementFileError(path, header_line + 1, "fewer than two data rows")
@@ -236,6 +245,11 @@ def read_recording(path, options: ReaderOptions | None = None) -> Recording:
         optional = ("position",)
     elif opts.position_column is not None:
         wanted["position"] = (opts.position_column, "m")
+    if opts.hydration_column == "auto":
+        wanted["hydration"] = ("hydration", "")
+        optional = optional + ("hydration",)
+    elif opts.hydration_column is not None:
+        wanted["hydration"] = (opts.hydration_column, "")
     get, line_of = read_columns(path, wanted, delimiter=opts.delimiter, units=opts.units,
                                 optional=optional)
     t = get["time"]
@@ -268,7 +282,7 @@ def read_recording(path, options: ReaderOptions | None = None) -> Recording:
                 raise MeasurementFileError(path, int(line_of[k]), msg)
             warnings.append(f"line {int(line_of[k])}: {msg}")
     return Recording(str(path), t, get["Fx"], get["Fy"], get["Fz"], get.get("position"),
-                     tuple(warnings))
+                     tuple(warnings), get.get("hydration"))
 
 
 def _locate_bad_cell(path, lines, data_index, delim, columns, parsed):

@@ -116,13 +116,15 @@ class RecordingAnalysis:
     samples: int
     excluded_samples: int
     warnings: tuple[str, ...]
+    hydration: float | None = None      # mean Corneometer reading [AU] over loaded samples
 
     def as_json(self) -> dict:
         return {"path": self.path, "strokes": [s.as_json() for s in self.strokes],
                 "friction_coefficient": _none(self.friction_coefficient),
                 "friction_coefficient_sd": _none(self.friction_coefficient_sd),
                 "duration": self.duration, "samples": self.samples,
-                "excluded_samples": self.excluded_samples, "warnings": list(self.warnings)}
+                "excluded_samples": self.excluded_samples, "warnings": list(self.warnings),
+                "hydration": self.hydration}
 
 
 def _none(v):
@@ -209,10 +211,13 @@ def analyze_recording(rec: Recording, options: AnalysisOptions | None = None) ->
         warnings.append("no strokes found: is the finger sliding? (check --min-normal-load "
                         "and the force columns)")
     mus = np.array([s.friction_coefficient for s in results])
+    hydration = None
+    if rec.hydration is not None and np.isfinite(rec.hydration[loaded]).any():
+        hydration = float(np.nanmean(rec.hydration[loaded]))
     return RecordingAnalysis(rec.path, tuple(results),
                              float(mus.mean()) if mus.size else float("nan"),
                              population_sd(mus), rec.duration, int(t.size),
-                             int((~loaded).sum()), tuple(warnings))
+                             int((~loaded).sum()), tuple(warnings), hydration)
 
 
 def _segment_sum(x, i0, i1):

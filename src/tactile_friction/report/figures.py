@@ -119,22 +119,21 @@ def fig_contact_vs_texture(plt):
     fig, axes = plt.subplots(2, 2, figsize=(9, 6.5))
     lam = np.geomspace(10e-6, 300e-6, 100)
     radii = np.array([2e-6, 5e-6, 10e-6, 20e-6])
-    res = finger_on_texture(radii[:, None], lam[None, :], 1.0, shear_strength=0.0)
-    for i, r in enumerate(radii):
-        ok = np.asarray(res.valid)[i]
-        for ax, field in ((axes[0, 0], res.contact_ratio), (axes[1, 0], res.relative_indentation)):
-            ax.loglog(lam * 1e6, np.where(ok, field[i], np.nan), lw=2, color=f"C{i}",
-                      label=f"R = {r * 1e6:g} um")
-            ax.loglog(lam * 1e6, np.where(ok, np.nan, field[i]), lw=1, ls=":", color=f"C{i}")
     rr = np.geomspace(1e-6, 30e-6, 100)
     spacings = np.array([20e-6, 50e-6, 100e-6, 200e-6])
-    res2 = finger_on_texture(rr[None, :], spacings[:, None], 1.0, shear_strength=0.0)
-    for i, s in enumerate(spacings):
-        ok = np.asarray(res2.valid)[i]
-        for ax, field in ((axes[0, 1], res2.contact_ratio), (axes[1, 1], res2.relative_indentation)):
-            ax.loglog(rr * 1e6, np.where(ok, field[i], np.nan), lw=2, color=f"C{i}",
-                      label=f"spacing = {s * 1e6:g} um")
-            ax.loglog(rr * 1e6, np.where(ok, np.nan, field[i]), lw=1, ls=":", color=f"C{i}")
+    by_spacing = finger_on_texture(radii[:, None], lam[None, :], 1.0, shear_strength=0.0)
+    by_radius = finger_on_texture(rr[None, :], spacings[:, None], 1.0, shear_strength=0.0)
+    for col, res, x, labels in ((0, by_spacing, lam, [f"R = {r * 1e6:g} um" for r in radii]),
+                                (1, by_radius, rr,
+                                 [f"spacing = {s * 1e6:g} um" for s in spacings])):
+        ok = np.asarray(res.valid)
+        for i, label in enumerate(labels):
+            for ax, field in ((axes[0, col], res.contact_ratio),
+                              (axes[1, col], res.relative_indentation)):
+                ax.loglog(x * 1e6, np.where(ok[i], field[i], np.nan), lw=2, color=f"C{i}",
+                          label=label)
+                ax.loglog(x * 1e6, np.where(ok[i], np.nan, field[i]), lw=1, ls=":",
+                          color=f"C{i}")
     axes[0, 0].set_ylabel("contact ratio A_real/A0 [-]")
     axes[1, 0].set_ylabel("relative indentation a/R [-]")
     axes[1, 0].set_xlabel("spacing [um]")
