@@ -86,3 +86,6 @@ def test_help():
     assert out.returncode == 0 and "predict" in out.stdout and "Examples" in out.stdout
     out = run("predict", "--help")
     assert "--tip-radius" in out.stdout and "--shear-law" in out.stdout
+    assert run().returncode == 2                       # no command: usage, status 2
+    out = run("skin")
+    assert out.returncode == 2 and "modulus" in out.stderr

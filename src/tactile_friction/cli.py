@@ -436,6 +436,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_predict)
 
     skin = sub.add_parser("skin", help="layered-skin modulus and contact (Ch 2.2, Paper B)")
+    skin.set_defaults(help_parser=skin)
     skin_sub = skin.add_subparsers(dest="skin_command", metavar="SUBCOMMAND")
     sm = skin_sub.add_parser("modulus", help="E*_eff(a) and its local exponent (Eq 2.9-2.10)")
     sm.add_argument("--length-scale", required=True, metavar="LENGTH[:STOP:COUNT]",
@@ -509,9 +510,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
-        if args.command == "skin":
-            parser.parse_args(["skin", "--help"])
-        parser.print_help()
+        getattr(args, "help_parser", parser).print_help(sys.stderr)
         return 2
     try:
         if getattr(args, "needs_emit", False):
