@@ -15,14 +15,14 @@ from functools import lru_cache
 
 import numpy as np
 
-from .bodies.condition import skin_condition
-from .bodies.texture import texture_preset
-from .data import read_table
-from .models.finger_on_texture import finger_on_texture
+from .models.finger_on_texture import (
+    DEFAULT_LOSS_FRACTION,
+    DEFAULT_WORK_OF_ADHESION,
+    finger_on_texture,
+)
 
-__all__ = ["Calibration", "default_calibration", "per_sample_shear_strength"]
-
-DEFAULT_LOSS_FRACTION = 0.55   # Thesis Ch 4.2 / Paper C Sec 4
+__all__ = ["Calibration", "DEFAULT_LOSS_FRACTION", "default_calibration",
+           "per_sample_shear_strength"]
 
 
 @dataclass(frozen=True)
@@ -38,47 +38,36 @@ class Calibration:
     provenance: str
 
 
-def _dry_rows():
-    return [r for r in read_table("measured_friction") if r["skin"] == "normal"]
+def _dry_terms(loss_fraction: float, work_of_adhesion: float | None):
+    """x = A_real/F and mu - mu_def of the dry-skin points, one vectorised chain call."""
+    from .fitting import thesis_fit_data
+
+    data = thesis_fit_data(("normal",))
+    w = DEFAULT_WORK_OF_ADHESION if work_of_adhesion is None else work_of_adhesion
+    res = finger_on_texture(data.tip_radius, data.spacing, data.normal_load, work_of_adhesion=w,
+                            shear_strength=0.0, loss_fraction=loss_fraction)
+    x = np.asarray(res.real_contact_area) / data.normal_load
+    y = data.friction_coefficient - np.asarray(res.deformation_friction_coefficient)
+    return data, x, y, w
 
 
 def per_sample_shear_strength(loss_fraction: float = DEFAULT_LOSS_FRACTION,
                               work_of_adhesion: float | None = None):
     """Shear strength that reproduces each dry-skin measurement exactly (the thesis's fit).
 
-    Returns a list of (texture, measured mu, tau [Pa]).
+    Eq 3.9 solved for tau: tau = (mu - mu_def) F / A_real. Returns a list of
+    (texture, measured mu, tau [Pa]).
     """
-    w = skin_condition("normal").work_of_adhesion if work_of_adhesion is None else \
-        work_of_adhesion
-    out = []
-    for row in _dry_rows():
-        tex = texture_preset(row["texture"])
-        f = float(row["normal_load"])
-        res = finger_on_texture(tex.tip_radius, tex.spacing, f, work_of_adhesion=w,
-                                shear_strength=0.0, loss_fraction=loss_fraction)
-        mu = float(row["friction_coefficient"])
-        tau = (mu - float(res.deformation_friction_coefficient)) * f / float(
-            res.real_contact_area)
-        out.append((row["texture"], mu, tau))
-    return out
+    data, x, y, _ = _dry_terms(loss_fraction, work_of_adhesion)
+    return [(label.split()[0], float(mu), float(tau))
+            for label, mu, tau in zip(data.labels, data.friction_coefficient, y / x, strict=True)]
 
 
 @lru_cache(maxsize=8)
 def default_calibration(loss_fraction: float = DEFAULT_LOSS_FRACTION,
                         work_of_adhesion: float | None = None) -> Calibration:
     """Least-squares constant shear strength over the dry-skin textures of Ch 4.2."""
-    w = skin_condition("normal").work_of_adhesion if work_of_adhesion is None else \
-        work_of_adhesion
-    rows = _dry_rows()
-    x, y = [], []
-    for row in rows:
-        tex = texture_preset(row["texture"])
-        f = float(row["normal_load"])
-        res = finger_on_texture(tex.tip_radius, tex.spacing, f, work_of_adhesion=w,
-                                shear_strength=0.0, loss_fraction=loss_fraction)
-        x.append(float(res.real_contact_area) / f)
-        y.append(float(row["friction_coefficient"]) - float(res.deformation_friction_coefficient))
-    x, y = np.array(x), np.array(y)
+    data, x, y, w = _dry_terms(loss_fraction, work_of_adhesion)
     tau = float(np.sum(x * y) / np.sum(x * x))
     resid = y - tau * x
     dof = max(len(x) - 1, 1)

@@ -21,7 +21,7 @@ import numpy as np
 
 from .bodies.condition import SKIN_CONDITIONS, skin_condition
 from .bodies.finger import Fingerpad, finger_preset
-from .models.finger_on_texture import finger_on_texture
+from .models.finger_on_texture import DEFAULT_LOSS_FRACTION, finger_on_texture
 from .units import InputError
 
 __all__ = ["Design", "SADDLE_FRACTION", "design_textures"]
@@ -120,7 +120,7 @@ def design_textures(target, *, tolerance: float = 0.05, normal_load: float = 1.0
     cand_r, cand_l = r[ii, 0], lam[0, jj]
     draws = sample_inputs(samples, seed=seed, parameters=params, finger=fp)
     mc = _evaluate(draws, cand_r, cand_l, normal_load, shear_law, shear_strength, fp,
-                   w_target, 0.55)
+                   w_target, DEFAULT_LOSS_FRACTION)
     prob = np.mean((mc >= lo) & (mc <= hi), axis=0)
     p05, p95 = np.nanpercentile(mc, [5, 95], axis=0)
     dep = np.max([np.abs(np.asarray(st.friction_coefficient)[ii, jj] - centre)

@@ -34,14 +34,14 @@ from .bodies.finger import Fingerpad, finger_preset
 from .bodies.texture import texture_preset
 from .data import read_table
 from .friction import ConstantShear, PressureDependentShear, ViscousFilmShear
-from .models.finger_on_texture import finger_on_texture
+from .models.finger_on_texture import DEFAULT_LOSS_FRACTION, finger_on_texture
 from .units import InputError
 
 __all__ = ["FitData", "FitResult", "LAWS", "LawFit", "best_calibration", "compare_laws",
            "fit_law", "load_fit_data", "thesis_fit_data"]
 
-VISCOSITY = 0.17            # Pa s, Paper A
-SLIDING_VELOCITY = 0.010    # m/s, Ch 4.1.2
+VISCOSITY = ViscousFilmShear.viscosity                # Pa s, Paper A
+SLIDING_VELOCITY = ViscousFilmShear.sliding_velocity  # m/s, Ch 4.1.2
 
 #: name -> (parameter names, initial values, lower bounds, upper bounds, units)
 LAWS = {
@@ -58,7 +58,7 @@ def _law(name, p):
     if name == "pressure":
         return PressureDependentShear(p[0], p[1])
     if name == "viscous":
-        return ViscousFilmShear(VISCOSITY, SLIDING_VELOCITY, p[0])
+        return ViscousFilmShear(film_thickness=p[0])
     raise InputError(f"law = {name!r} is unknown: expected one of {', '.join(LAWS)}")
 
 
@@ -240,7 +240,7 @@ def _unpack(name, theta, skins, fit_loss, fit_w):
     k = len(LAWS[name][0])
     law_p = theta[:k]
     pos = k
-    beta = 0.55
+    beta = DEFAULT_LOSS_FRACTION
     if fit_loss:
         beta = theta[pos]
         pos += 1
@@ -271,7 +271,7 @@ def _solve(name, data, finger, fit_loss, fit_w, x0=None):
     skins = tuple(dict.fromkeys(data.skin))
     init, lo, hi = list(init), list(lo), list(hi)
     if fit_loss:
-        init.append(0.55)
+        init.append(DEFAULT_LOSS_FRACTION)
         lo.append(0.0)
         hi.append(1.0)
     if fit_w:

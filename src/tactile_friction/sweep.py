@@ -21,7 +21,12 @@ import numpy as np
 from . import __version__
 from .bodies.condition import skin_condition
 from .bodies.finger import Fingerpad, finger_preset
-from .models.finger_on_texture import FingerTextureResult, finger_on_texture
+from .models.finger_on_texture import (
+    DEFAULT_LOSS_FRACTION,
+    DEFAULT_WORK_OF_ADHESION,
+    FingerTextureResult,
+    finger_on_texture,
+)
 from .units import InputError
 from .validity import is_valid
 
@@ -54,9 +59,10 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed):
     v = _inputs(axes, fixed, idx)
     tau = v.get("shear_strength")
     res = finger_on_texture(v["tip_radius"], v["spacing"], v["normal_load"],
-                            work_of_adhesion=v.get("work_of_adhesion", 0.020),
+                            work_of_adhesion=v.get("work_of_adhesion", DEFAULT_WORK_OF_ADHESION),
                             shear_strength=tau, shear_law=None if tau is not None else law,
-                            loss_fraction=v.get("loss_fraction", 0.55), finger=finger)
+                            loss_fraction=v.get("loss_fraction", DEFAULT_LOSS_FRACTION),
+                            finger=finger)
     n = stop - start
     out = {f: np.broadcast_to(np.asarray(getattr(res, f), dtype=float), (n,)).copy()
            for f in _FIELDS}
@@ -73,8 +79,10 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed):
                                seed=np.random.default_rng([seed, start]) if seed is not None
                                else None, parameters=varying, shear_strength=tau,
                                shear_law=None if tau is not None else law,
-                               work_of_adhesion=v.get("work_of_adhesion", 0.020),
-                               loss_fraction=v.get("loss_fraction", 0.55), finger=finger)
+                               work_of_adhesion=v.get("work_of_adhesion",
+                                                      DEFAULT_WORK_OF_ADHESION),
+                               loss_fraction=v.get("loss_fraction", DEFAULT_LOSS_FRACTION),
+                               finger=finger)
         out["friction_coefficient_p05"] = np.broadcast_to(band.p05, (n,)).copy()
         out["friction_coefficient_p50"] = np.broadcast_to(band.median, (n,)).copy()
         out["friction_coefficient_p95"] = np.broadcast_to(band.p95, (n,)).copy()

@@ -16,7 +16,11 @@ import numpy as np
 
 from .bodies.finger import Fingerpad, finger_preset
 from .data import read_table
-from .models.finger_on_texture import finger_on_texture
+from .models.finger_on_texture import (
+    DEFAULT_LOSS_FRACTION,
+    DEFAULT_WORK_OF_ADHESION,
+    finger_on_texture,
+)
 from .units import InputError
 
 __all__ = ["Band", "VARIABLE_INPUTS", "prediction_band", "sample_inputs", "sensitivity"]
@@ -79,40 +83,39 @@ def sample_inputs(n: int, *, seed=None, parameters=VARIABLE_INPUTS,
 
 def _evaluate(samples: dict, tip_radius, spacing, normal_load, shear_law, shear_strength,
               finger: Fingerpad, work_of_adhesion, loss_fraction):
-    """mu for every draw (axis 0) and point (remaining axes), vectorised."""
+    """mu for every draw (axis 0) and point (the broadcast shape of the texture inputs).
+
+    Work of adhesion and loss fraction enter the chain as arrays, so draws of only those are
+    one vectorised call over (draws, points). The chain takes one fingerpad, so draws of the
+    finger geometry make one vectorised call per draw (a loop over draws, not over points).
+    """
     n = len(next(iter(samples.values())))
-    col = (slice(None),) + (None,) * max(np.ndim(np.broadcast(tip_radius, spacing,
-                                                              normal_load)), 0)
+    shape = np.broadcast(tip_radius, spacing, normal_load).shape
+    draw_axis = (slice(None),) + (None,) * len(shape)
 
     def per_draw(name, nominal):
         v = samples.get(name)
-        return nominal if v is None else np.asarray(v)[col]
+        return nominal if v is None else np.asarray(v, dtype=float)[draw_axis]
 
-    # finger geometry varies per draw: the chain takes scalars for the finger, so the finger
-    # fields enter through their closed forms (Eq 3.2-3.6) by scaling the texture inputs:
-    # evaluate draws in one vectorised call with per-draw fingers built from arrays
-    out = np.empty((n,) + np.broadcast(tip_radius, spacing, normal_load).shape)
-    fields = ("radius", "area_exponent", "modulus_at_1N", "micro_coefficient")
-    varying = [f for f in fields + ("ridge_area_ratio",) if f in samples]
-    if not varying:
-        res = finger_on_texture(tip_radius, spacing, normal_load,
-                                work_of_adhesion=per_draw("work_of_adhesion", work_of_adhesion),
+    w = per_draw("work_of_adhesion", work_of_adhesion)
+    beta = per_draw("loss_fraction", loss_fraction)
+    geometry = ("radius", "area_exponent", "modulus_at_1N", "micro_coefficient")
+    if not any(f in samples for f in geometry + ("ridge_area_ratio",)):
+        res = finger_on_texture(tip_radius, spacing, normal_load, work_of_adhesion=w,
                                 shear_strength=shear_strength, shear_law=shear_law,
-                                loss_fraction=per_draw("loss_fraction", loss_fraction),
-                                finger=finger)
-        return np.broadcast_to(res.friction_coefficient, out.shape)
-    for i in range(n):       # one vectorised chain evaluation per finger drawn
-        kw = {f: float(samples[f][i]) for f in fields if f in samples}
+                                loss_fraction=beta, finger=finger)
+        return np.broadcast_to(res.friction_coefficient, (n,) + shape)
+    out = np.empty((n,) + shape)
+    w, beta = np.broadcast_to(w, (n,) + shape), np.broadcast_to(beta, (n,) + shape)
+    for i in range(n):
+        kw = {f: float(samples[f][i]) for f in geometry if f in samples}
         if "ridge_area_ratio" in samples:
             kw["ridge_half_width"] = float(samples["ridge_area_ratio"][i]) / (
                 2 * finger.ridge_density)
-        fp = replace(finger, **kw)
-        w = work_of_adhesion if "work_of_adhesion" not in samples else samples[
-            "work_of_adhesion"][i]
-        b = loss_fraction if "loss_fraction" not in samples else samples["loss_fraction"][i]
-        out[i] = finger_on_texture(tip_radius, spacing, normal_load, work_of_adhesion=w,
+        out[i] = finger_on_texture(tip_radius, spacing, normal_load, work_of_adhesion=w[i],
                                    shear_strength=shear_strength, shear_law=shear_law,
-                                   loss_fraction=b, finger=fp).friction_coefficient
+                                   loss_fraction=beta[i], finger=replace(finger, **kw)
+                                   ).friction_coefficient
     return out
 
 
@@ -138,7 +141,8 @@ def _default_law(shear_strength, shear_law):
 
 def prediction_band(tip_radius, spacing, normal_load, *, samples: int = 1000, seed=None,
                     parameters=VARIABLE_INPUTS, shear_strength=None, shear_law=None,
-                    work_of_adhesion=0.020, loss_fraction=0.55,
+                    work_of_adhesion=DEFAULT_WORK_OF_ADHESION,
+                    loss_fraction=DEFAULT_LOSS_FRACTION,
                     finger: Fingerpad | str = "thesis-index") -> Band:
     """Median and 5-95% band of mu over the population (Monte Carlo, reproducible with ``seed``).
 
@@ -171,7 +175,8 @@ def prediction_band(tip_radius, spacing, normal_load, *, samples: int = 1000, se
 
 def sensitivity(tip_radius, spacing, normal_load, *, base_samples: int = 256, seed=0,
                 parameters=VARIABLE_INPUTS, shear_strength=None, shear_law=None,
-                work_of_adhesion=0.020, loss_fraction=0.55,
+                work_of_adhesion=DEFAULT_WORK_OF_ADHESION,
+                    loss_fraction=DEFAULT_LOSS_FRACTION,
                 finger: Fingerpad | str = "thesis-index") -> list[dict]:
     """Sobol indices of mu at one texture and load (SALib), ranked by total effect.
 

@@ -32,8 +32,13 @@ from ..results import ResultMixin, quantity_field
 from ..units import InputError, check_array
 from ..validity import LIMITS, flag
 
-__all__ = ["FingerTextureResult", "contact_ratio_closed_form", "finger_on_texture",
-           "relative_indentation_closed_form"]
+__all__ = ["DEFAULT_LOSS_FRACTION", "DEFAULT_WORK_OF_ADHESION", "FingerTextureResult",
+           "contact_ratio_closed_form", "finger_on_texture", "relative_indentation_closed_form"]
+
+#: Viscoelastic loss fraction of the (slightly hydrated) fingerpad, Thesis Ch 4.2 / Paper C Sec 4.
+DEFAULT_LOSS_FRACTION = 0.55
+#: Work of adhesion of normal fingerpad skin [N/m], Paper C Table 3.
+DEFAULT_WORK_OF_ADHESION = 0.020
 
 
 def contact_ratio_closed_form(tip_radius, spacing, apparent_load_total, apparent_contact_area,
@@ -121,9 +126,10 @@ class FingerTextureResult(ResultMixin):
     inputs: dict = None  # type: ignore[assignment]
 
 
-def finger_on_texture(tip_radius, spacing, normal_load, *, work_of_adhesion=0.020,
-                      shear_strength=None, shear_law: ShearLaw | None = None,
-                      loss_fraction=0.55, finger: Fingerpad | str = "thesis-index",
+def finger_on_texture(tip_radius, spacing, normal_load, *,
+                      work_of_adhesion=DEFAULT_WORK_OF_ADHESION, shear_strength=None,
+                      shear_law: ShearLaw | None = None, loss_fraction=DEFAULT_LOSS_FRACTION,
+                      finger: Fingerpad | str = "thesis-index",
                       deformation_load: str = "applied", asperity_height=np.nan,
                       saddle_height=np.nan) -> FingerTextureResult:
     r"""Coefficient of friction of a fingerpad on a regular texture (Eq 3.2-3.9, Paper C).

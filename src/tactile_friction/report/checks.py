@@ -14,7 +14,7 @@ from functools import cache
 import numpy as np
 
 from ..bodies import PROBE_CASES, finger_preset, skin_condition, texture_preset
-from ..calibration import default_calibration, per_sample_shear_strength
+from ..calibration import DEFAULT_LOSS_FRACTION, default_calibration, per_sample_shear_strength
 from ..contact import hertz_max_pressure, max_surface_tensile_stress, max_von_mises_stress
 from ..data import read_table
 from ..friction import lipid_film_thickness, pressure_dependent_shear_strength, viscous_shear_strength
@@ -300,7 +300,7 @@ _DRY_TEXTURES = ("R5-L20", "R5-L50", "R5-L100", "R2-L20", "R10-L100")
 
 @cache
 def _tau_per_sample() -> dict[str, tuple[float, float]]:
-    return {t: (mu, tau) for t, mu, tau in per_sample_shear_strength(0.55)}
+    return {t: (mu, tau) for t, mu, tau in per_sample_shear_strength(DEFAULT_LOSS_FRACTION)}
 
 
 for _tex in _DRY_TEXTURES:
@@ -326,7 +326,8 @@ for _tex in _DRY_TEXTURES:
                     "relative", value=_mu, tolerance=0.20), "fingerpad on texture")(
         lambda t=_tex: (float(finger_on_texture(
             texture_preset(t).tip_radius, texture_preset(t).spacing, 1.0,
-            shear_strength=default_calibration().shear_strength, loss_fraction=0.55)
+            shear_strength=default_calibration().shear_strength,
+            loss_fraction=DEFAULT_LOSS_FRACTION)
             .friction_coefficient),
             f"tau = {default_calibration().shear_strength / 1e6:.2f} MPa, the least-squares "
             "constant over the five dry textures; agreement within the 20% measurement SD. A "
@@ -342,7 +343,8 @@ for _tex in _DRY_TEXTURES:
         lambda t=_tex: (float(finger_on_texture(
             texture_preset(t).tip_radius, texture_preset(t).spacing, 1.0,
             work_of_adhesion=skin_condition("hydrated").work_of_adhesion,
-            shear_strength=default_calibration().shear_strength, loss_fraction=0.55)
+            shear_strength=default_calibration().shear_strength,
+            loss_fraction=DEFAULT_LOSS_FRACTION)
             .friction_coefficient),
             "Only W12 changes with hydration here; the thesis attributes the threefold rise to "
             "softening of the stratum corneum, for which it gives no fingerpad power law."))
@@ -446,7 +448,7 @@ def _paper_d_exponents() -> list[float]:
         t = texture_preset(name)
         res = finger_on_texture(t.tip_radius, t.spacing, f,
                                 shear_strength=default_calibration().shear_strength,
-                                loss_fraction=0.55)
+                                loss_fraction=DEFAULT_LOSS_FRACTION)
         out.append(float(np.polyfit(np.log(f), np.log(res.friction_coefficient), 1)[0]))
     return out
 
