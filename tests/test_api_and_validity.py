@@ -5,11 +5,7 @@ import tactile_friction as tf
 from tactile_friction.units import ureg
 from tactile_friction.validity import INVALID_MASK, LIMITS, describe, is_valid
 
-JSON_KEYS = {"friction_coefficient", "adhesion_friction_coefficient",
-             "deformation_friction_coefficient", "friction_force", "apparent_contact_area",
-             "ridge_contact_area", "real_contact_area", "contact_ratio", "relative_indentation",
-             "asperity_contact_radius", "asperities_in_contact", "adhesion_force",
-             "apparent_load", "valid", "warnings", "inputs"}
+from .reference import JSON_KEYS
 
 
 def test_predict_accepts_si_text_and_pint():

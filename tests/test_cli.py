@@ -1,17 +1,11 @@
 """The command line in a subprocess: outputs, JSON keys, exit status and errors."""
 
 import json
-import subprocess
-import sys
 
 import pytest
 
-from .test_api_and_validity import JSON_KEYS
-
-
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "tactile_friction.cli", *args],
-                          capture_output=True, text=True, timeout=120)
+from .reference import JSON_KEYS
+from .reference import run_cli as run
 
 
 def test_predict_table_and_json():

@@ -2,18 +2,13 @@
 
 import csv
 import json
-import subprocess
-import sys
 
 import numpy as np
 
 from tactile_friction.bodies import finger_preset
 from tactile_friction.measurement import simulate_recording
 
-
-def run(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "tactile_friction.cli", *args],
-                          capture_output=True, text=True, timeout=180, cwd=cwd)
+from .reference import run_cli as run
 
 
 def test_analyze_json_csv_and_outputs(tmp_path):

@@ -1,88 +1,280 @@
-"""Every public function cites its source and documents only parameters it really has."""
+"""Every public function documents its parameters, and every physics function cites its source.
+
+Rules (checked on every module of the package, found by walking it, so new modules are
+covered without being named here):
+
+* a public function (module level, no leading ``_``, defined in that module) with parameters
+  has a numpy-style ``Parameters`` section that documents every parameter of its signature and
+  none it does not have. ``*args``/``**kwargs`` may be documented (as ``**shear_parameters``,
+  ``shear_parameters`` ...) or left out; names may be grouped (``a, b : float``);
+* a public function of a physics module (``contact``, ``skin``, ``bodies``, ``models`` and
+  ``friction``, with their submodules) cites an equation or a source in its *own* docstring:
+  ``Eq N``, ``Paper X``, ``Table N``, ``Ch N`` or an author-year reference. The module
+  docstring does not count.
+"""
+
+from __future__ import annotations
 
 import importlib
 import inspect
 import pkgutil
 import re
+import types
 
-import numpy as np
 import pytest
 
 import tactile_friction
 
-MODULES = [importlib.import_module(m.name) for m in pkgutil.walk_packages(
-    tactile_friction.__path__, "tactile_friction.") if m.name != "tactile_friction.cli"]
+PACKAGE = tactile_friction.__name__
+#: Modules (and packages, with everything below them) whose functions implement the physics.
+PHYSICS_PACKAGES = tuple(f"{PACKAGE}.{name}" for name in
+                         ("contact", "skin", "bodies", "models", "friction"))
+
+_IMPORT_ERRORS: dict[str, str] = {}
 
 
-def public_functions():
+def _walk_modules() -> list[types.ModuleType]:
+    def onerror(name):
+        _IMPORT_ERRORS[name] = "import failed while walking the package"
+
+    modules = [tactile_friction]
+    for info in pkgutil.walk_packages(tactile_friction.__path__, f"{PACKAGE}.", onerror=onerror):
+        try:
+            modules.append(importlib.import_module(info.name))
+        except Exception as exc:  # reported by test_every_module_imports
+            _IMPORT_ERRORS[info.name] = f"{type(exc).__name__}: {exc}"
+    return modules
+
+
+MODULES = _walk_modules()
+
+
+def module_functions(mod: types.ModuleType):
+    """Public functions defined in ``mod`` (not imported into it)."""
+    for name, obj in sorted(vars(mod).items()):
+        if name.startswith("_") or not inspect.isfunction(obj):
+            continue
+        if obj.__module__ != mod.__name__:
+            continue
+        yield obj
+
+
+def public_functions(physics_only: bool = False):
     seen = set()
     for mod in MODULES:
-        for name, obj in vars(mod).items():
-            if name.startswith("_") or not inspect.isfunction(obj):
-                continue
-            if obj.__module__ != mod.__name__ or obj in seen:
+        if physics_only and not is_physics_module(mod.__name__):
+            continue
+        for obj in module_functions(mod):
+            if obj in seen:
                 continue
             seen.add(obj)
-            yield pytest.param(obj, id=f"{mod.__name__}.{name}")
+            yield pytest.param(obj, id=f"{mod.__name__}.{obj.__name__}")
 
 
-def documented_parameters(doc: str) -> list[str]:
-    m = re.search(r"\n\s*Parameters\n\s*-+\n(.*?)(\n\s*\n\s*(Returns|Raises|Notes|Examples)\n|\Z)",
-                  doc, re.S)
-    if not m:
-        return []
+def is_physics_module(name: str) -> bool:
+    return any(name == p or name.startswith(p + ".") for p in PHYSICS_PACKAGES)
+
+
+# -- the checks, as functions returning the problems found -------------------------------------
+
+_SECTION = re.compile(r"^(\S[^\n]*)\n(-{3,})[ \t]*$", re.M)
+
+
+def _sections(doc: str) -> dict[str, str]:
+    """numpy-style sections of a (dedented) docstring: title -> body."""
+    heads = [m for m in _SECTION.finditer(doc) if len(m.group(2)) >= len(m.group(1).strip()) - 1]
+    out = {}
+    for i, m in enumerate(heads):
+        end = heads[i + 1].start() if i + 1 < len(heads) else len(doc)
+        out[m.group(1).strip()] = doc[m.end():end]
+    return out
+
+
+def documented_parameters(doc: str) -> list[str] | None:
+    """Names in the ``Parameters`` section of ``doc`` (None if it has no such section).
+
+    ``doc`` is a docstring as :func:`inspect.getdoc` returns it (dedented). A parameter line
+    starts at column 0: ``name : type``, ``a, b : type`` or just ``name``; stars of ``*args``
+    and ``**kwargs`` are dropped.
+    """
+    body = _sections(doc).get("Parameters")
+    if body is None:
+        return None
     names = []
-    for line in m.group(1).splitlines():
-        hit = re.match(r"^    ([A-Za-z_][\w, ]*?)(\s*:.*)?$", line)
-        if hit and not line.startswith("     "):
-            names += [n.strip() for n in hit.group(1).split(",")]
+    for line in body.splitlines():
+        if not line.strip() or line[0].isspace():
+            continue
+        head = line.split(" : ", 1)[0].rstrip(": ")
+        names += [n.strip().lstrip("*") for n in head.split(",") if n.strip()]
     return names
 
 
-def _documented(func):
-    return documented_parameters("\n" + inspect.getdoc(func).replace("\n", "\n    ")
-                                 .replace("\n    Parameters", "\nParameters"))
+def parameter_problems(func) -> list[str]:
+    """What is wrong with the Parameters section of ``func`` (empty list: nothing)."""
+    doc = inspect.getdoc(func) or ""
+    if not doc:
+        return ["has no docstring"]
+    sig = inspect.signature(func).parameters
+    variadic = {n for n, p in sig.items()
+                if p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD)}
+    required = [n for n in sig if n not in variadic]
+    documented = documented_parameters(doc)
+    if documented is None:
+        return [f"no Parameters section (parameters: {', '.join(required)})"] if required else []
+    problems = [f"documents {n!r}, not in its signature" for n in documented if n not in sig]
+    missing = [n for n in required if n not in documented]
+    if missing:
+        problems.append(f"does not document {', '.join(missing)}")
+    return problems
 
 
-def test_parser_reads_a_real_docstring():
-    from tactile_friction.contact import hertz_contact_radius
-    assert _documented(hertz_contact_radius) == ["radius", "normal_load", "reduced_modulus"]
+#: An equation or source: Eq 2.5 / Eqs 7-8 / Equation 3, Paper C, Table 2.1, Ch 2.3 / Chapter 3,
+#: or an author-year reference: "Johnson (1985)", "(Johnson 1985)", "Johnson, 1985",
+#: "Oliver and Pharr 1992", "Dintwa et al. (2008)". A capitalised word before a bare number
+#: ("Returns 2000 points") is not a reference.
+_AUTHOR = r"[A-Z][a-z]+(?:-[A-Z][a-z]+)?"
+_ETAL = rf"(?:\set\sal\.?|\s(?:and|&)\s{_AUTHOR})"
+_YEAR = r"(?:1[89]|20)\d\d[a-z]?\b"
+CITATION = re.compile(
+    r"\bEqs?\.?\s?\(?\d"
+    r"|\bEquations?\s\(?\d"
+    r"|\bPaper\s[A-F]\b"
+    r"|\bTable\s\d"
+    r"|\bCh(?:apter|\.)?\s?\d"
+    rf"|\b{_AUTHOR}{_ETAL}?(?:,\s?|\s\(){_YEAR}"
+    rf"|\({_AUTHOR}{_ETAL}?,?\s{_YEAR}"
+    rf"|\b{_AUTHOR}{_ETAL},?\s{_YEAR}")
+
+
+def citation_problems(func) -> list[str]:
+    """Empty if ``func``'s own docstring cites an equation or source (the module's does not count)."""
+    doc = func.__doc__ or ""
+    return [] if CITATION.search(doc) else [
+        "cites no equation or source (Eq N, Paper X, Table N, Ch N, author-year) in its own "
+        "docstring"]
+
+
+# -- the package ---------------------------------------------------------------------------------
+
+def test_every_module_imports():
+    assert not _IMPORT_ERRORS, _IMPORT_ERRORS
+
+
+def test_the_walk_finds_the_physics_modules_and_the_rest():
+    names = {m.__name__ for m in MODULES}
+    for p in PHYSICS_PACKAGES:
+        assert p in names, p
+    assert len(names) > len(PHYSICS_PACKAGES) + 10
 
 
 @pytest.mark.parametrize("func", list(public_functions()))
 def test_docstring_parameters_match_signature(func):
-    doc = inspect.getdoc(func) or ""
-    assert doc, f"{func.__qualname__} has no docstring"
-    params = set(inspect.signature(func).parameters)
-    for name in _documented(func):
-        assert name in params, f"{func.__qualname__} documents {name!r} not in its signature"
+    problems = parameter_problems(func)
+    assert not problems, f"{func.__module__}.{func.__qualname__}: " + "; ".join(problems)
 
 
-PHYSICS_MODULES = ("contact.", "skin.layered.", "skin.powerlaw.", "skin.indentation.",
-                   "friction.", "models.ball", "models.finger", "models.probe", "models.scaling")
-
-
-@pytest.mark.parametrize("func", [p for p in public_functions()
-                                  if p.id.split("tactile_friction.", 1)[1].startswith(
-                                      PHYSICS_MODULES)])
+@pytest.mark.parametrize("func", list(public_functions(physics_only=True)))
 def test_physics_functions_cite_an_equation(func):
-    doc = inspect.getdoc(func) or ""
-    module_doc = inspect.getmodule(func).__doc__ or ""
-    assert re.search(r"Eq|Paper|Table|Ch \d", doc + module_doc), func.__qualname__
+    problems = citation_problems(func)
+    assert not problems, f"{func.__module__}.{func.__qualname__}: " + "; ".join(problems)
+
+
+# -- the checks themselves -----------------------------------------------------------------------
+
+def test_parser_reads_a_real_docstring():
+    from tactile_friction.contact import hertz_contact_radius
+    assert documented_parameters(inspect.getdoc(hertz_contact_radius)) == [
+        "radius", "normal_load", "reduced_modulus"]
 
 
 def test_documented_parameters_parser():
-    def f(a, b, c):
+    def f(a, b, c, *args, d=1, **kwargs):
         """X.
 
         Parameters
         ----------
         a : float
-            Thing.
+            Thing. A line : with a colon is a description.
         b, c : float
             Things.
+        d
+            Untyped.
+        **kwargs
+            Passed on.
+
+        Returns
+        -------
+        x : float
+            Not a parameter.
         """
-    doc = "\n" + inspect.getdoc(f).replace("\n", "\n    ").replace("\n    Parameters",
-                                                                     "\nParameters")
-    assert documented_parameters(doc) == ["a", "b", "c"]
-    assert np.all([n in inspect.signature(f).parameters for n in documented_parameters(doc)])
+    assert documented_parameters(inspect.getdoc(f)) == ["a", "b", "c", "d", "kwargs"]
+    assert parameter_problems(f) == []
+
+
+def _module_with(source: str, module_doc: str = "") -> types.ModuleType:
+    mod = types.ModuleType("synthetic", module_doc)
+    exec(source, mod.__dict__)  # noqa: S102 - test-only synthetic module
+    return mod
+
+
+def test_a_citation_only_in_the_module_docstring_is_rejected():
+    mod = _module_with('def f(x):\n    """Contact radius.\n\n    Parameters\n    ----------\n'
+                       '    x : float\n        Load.\n    """\n',
+                       module_doc="Hertz contact, Eq 2.5 (Paper B, Table 2; Johnson 1985).")
+    (f,) = module_functions(mod)
+    assert parameter_problems(f) == []
+    assert citation_problems(f), "a citation in the module docstring must not count"
+
+
+@pytest.mark.parametrize("text", ["Eq 2.5", "Eqs 7-8", "(Paper C Eq 24)", "Table 2.1",
+                                  "Thesis Ch 2.3", "Johnson (1985)", "(Johnson 1985)",
+                                  "Johnson, 1985", "Oliver and Pharr 1992",
+                                  "Oliver and Pharr (1992)", "Dintwa et al. 2008"])
+def test_each_kind_of_citation_is_accepted(text):
+    mod = _module_with(f'def f():\n    """Something, {text}."""\n')
+    (f,) = module_functions(mod)
+    assert citation_problems(f) == []
+
+
+@pytest.mark.parametrize("text", ["Hertz contact radius.", "Equation of the contact.",
+                                  "See the chapter on contact.", "A table of values.",
+                                  "Change 2 things.", "Returns 2000 points."])
+def test_text_without_a_citation_is_rejected(text):
+    mod = _module_with(f'def f():\n    """{text}"""\n')
+    (f,) = module_functions(mod)
+    assert citation_problems(f)
+
+
+def test_a_missing_parameters_section_is_rejected():
+    mod = _module_with('def f(radius, load):\n    """Hertz radius, Eq 2.5."""\n')
+    (f,) = module_functions(mod)
+    assert parameter_problems(f) == ["no Parameters section (parameters: radius, load)"]
+
+
+def test_a_missing_or_extra_parameter_is_rejected():
+    mod = _module_with('def f(radius, load, *, modulus=1.0, **extra):\n'
+                       '    """Hertz radius, Eq 2.5.\n\n    Parameters\n    ----------\n'
+                       '    radius, force : float\n        R and F.\n    """\n')
+    (f,) = module_functions(mod)
+    problems = parameter_problems(f)
+    assert "documents 'force', not in its signature" in problems
+    assert "does not document load, modulus" in problems
+
+
+def test_a_function_without_parameters_needs_no_section():
+    mod = _module_with('def f():\n    """Version, Ch 1."""\n')
+    (f,) = module_functions(mod)
+    assert parameter_problems(f) == []
+
+
+def test_imported_and_private_functions_are_not_checked():
+    mod = _module_with("from os.path import join\ndef _private(x):\n    pass\n")
+    assert list(module_functions(mod)) == []
+
+
+def test_physics_modules_are_matched_by_package():
+    assert is_physics_module(f"{PACKAGE}.contact.hertz")
+    assert is_physics_module(f"{PACKAGE}.friction")
+    assert is_physics_module(f"{PACKAGE}.models")
+    assert not is_physics_module(f"{PACKAGE}.frictional")
+    assert not is_physics_module(f"{PACKAGE}.calibration")

@@ -4,14 +4,13 @@ import numpy as np
 import pytest
 
 import tactile_friction as tf
-from tactile_friction.bodies import finger_preset
-from tactile_friction.measurement import (
-    analyze_indentation,
-    fit_inkpad,
+from tactile_friction.bodies import (
+    finger_preset,
     read_finger_file,
-    ridge_geometry,
+    resolve_finger,
     write_finger_file,
 )
+from tactile_friction.measurement import analyze_indentation, fit_inkpad, ridge_geometry
 from tactile_friction.units import InputError
 
 THESIS = finger_preset("thesis-index")
@@ -74,6 +73,28 @@ def test_finger_file_round_trip_and_predict(tmp_path):
     (tmp_path / "typo.toml").write_text("radus = 0.01\n")
     with pytest.raises(InputError, match="unknown keys: radus"):
         read_finger_file(tmp_path / "typo.toml")
+
+
+def test_finger_file_with_quotes_and_provenance_round_trips(tmp_path):
+    """A name with quotes and backslashes stays valid TOML; provenance keys are kept apart."""
+    from dataclasses import replace
+
+    odd = replace(THESIS, name='my "left" index \\ 2', source="inkpad 'A'")
+    p = write_finger_file(tmp_path / "q.toml", odd,
+                          provenance={"version": tf.__version__, "command": "tactile x"})
+    back = read_finger_file(p)
+    assert back.name == odd.name and back.source == odd.source
+    assert 'version = "' in p.read_text() and 'command = "tactile x"' in p.read_text()
+
+
+def test_resolve_finger_takes_objects_presets_and_files(tmp_path):
+    assert resolve_finger(THESIS) is THESIS
+    assert resolve_finger("thesis-index") == THESIS
+    p = write_finger_file(tmp_path / "f.toml", THESIS)
+    assert resolve_finger(p).radius == THESIS.radius
+    assert resolve_finger(str(p)).radius == THESIS.radius
+    with pytest.raises(InputError, match="thesis-index"):
+        resolve_finger("no-such-finger")
 
 
 def hertz_curve(e, r, dmax, n=60):

@@ -1,16 +1,13 @@
 """Calibration, sweeps, variability and inverse design (issue #5)."""
 
 import json
-import subprocess
-import sys
 import tracemalloc
 
 import numpy as np
 import pytest
 
 import tactile_friction as tf
-from tactile_friction.design import design_textures
-from tactile_friction.fitting import (
+from tactile_friction.calibration import (
     FitData,
     best_calibration,
     compare_laws,
@@ -18,11 +15,14 @@ from tactile_friction.fitting import (
     load_fit_data,
     thesis_fit_data,
 )
+from tactile_friction.design import design_textures
 from tactile_friction.friction import PressureDependentShear
 from tactile_friction.models.finger_on_texture import finger_on_texture
 from tactile_friction.sweep import plot_sweep, sweep
 from tactile_friction.units import InputError
 from tactile_friction.variability import prediction_band, sample_inputs, sensitivity
+
+from .reference import run_cli as run
 
 
 def synthetic(law, beta=0.55, w=0.02, noise=0.0, seed=0):
@@ -178,11 +178,6 @@ def test_every_design_meets_its_target_and_is_valid():
     assert design_textures(5.0, tolerance=0.01, samples=10) == []
     with pytest.raises(InputError):
         design_textures((0.5, 0.4))
-
-
-def run(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "tactile_friction.cli", *args],
-                          capture_output=True, text=True, timeout=180, cwd=cwd)
 
 
 def test_cli_fit_sweep_design_json(tmp_path):

@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 
 from tactile_friction.friction import (
+    SHEAR_LAWS,
     ConstantShear,
     PressureDependentShear,
     ViscousFilmShear,
@@ -44,7 +45,7 @@ def test_viscous_film_paper_a_eq_11_order_10_to_100_kPa():
     tau = viscous_shear_strength(0.17, np.array([[1e-3], [10e-3]]), t)
     assert tau.max() == pytest.approx(100e3, rel=0.05)      # 10 mm/s, thinnest film
     assert 1e3 < tau.min() < 10e3
-    assert ViscousFilmShear().shear_strength(1e-7, 1.0) == pytest.approx(tau.max())
+    assert ViscousFilmShear().evaluate(1e-7, 1.0) == pytest.approx(tau.max())
 
 
 def test_pressure_dependent_paper_a_eq_12():
@@ -54,14 +55,34 @@ def test_pressure_dependent_paper_a_eq_12():
     np.testing.assert_allclose(tau, [5.6e3, 18.4e3])
     assert np.all((tau >= 5e3) & (tau <= 25e3))
     law = PressureDependentShear(4.8e3, 0.8)
-    assert law.shear_strength(1e-4, 1.7) == pytest.approx(4.8e3 + 0.8 * 17e3)
+    assert law.evaluate(1e-4, 1.7) == pytest.approx(4.8e3 + 0.8 * 17e3)
 
 
 def test_shear_law_registry_and_errors():
-    assert isinstance(shear_law("constant", shear_strength_value=1e6), ConstantShear)
+    assert isinstance(shear_law("constant", shear_strength=1e6), ConstantShear)
     with pytest.raises(InputError, match="shear_law"):
         shear_law("coulomb")
     with pytest.raises(InputError, match="^loss_fraction = 1.5"):
         deformation_friction_force(1.5, 0.1, 1.0)
     with pytest.raises(InputError, match="^shear_strength = "):
         ConstantShear(-1.0)
+    with pytest.raises(InputError, match="needs pressure_coefficient"):
+        shear_law("pressure", intrinsic_shear_strength="1 kPa")
+    with pytest.raises(InputError, match="unknown: shear_strength_value"):
+        shear_law("constant", shear_strength_value=1e6)
+
+
+@pytest.mark.parametrize("law", [ConstantShear(2e6), PressureDependentShear(1e3, 0.8),
+                                 ViscousFilmShear(film_thickness=20e-9)])
+def test_shear_law_round_trips_through_its_parameters(law):
+    """shear_law(name, **law.parameters()) rebuilds the same law: fields equal the keys."""
+    again = shear_law(law.name, **law.parameters())
+    assert again == law
+    assert set(law.parameters()) == {p.name for p in law.PARAMETERS}
+    assert SHEAR_LAWS[law.name] is type(law)
+
+
+def test_shear_law_parameters_take_units():
+    law = shear_law("pressure", intrinsic_shear_strength="1 kPa", pressure_coefficient=0.8)
+    assert law.intrinsic_shear_strength == pytest.approx(1e3)
+    assert [p.name for p in ViscousFilmShear.fitted_parameters()] == ["film_thickness"]

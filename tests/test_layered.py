@@ -13,25 +13,7 @@ from tactile_friction.skin import (
 )
 from tactile_friction.units import InputError
 
-from .conftest import TABLE_2_1
-
-
-def eq_2_9_literal(a, t, e, en):
-    """Eq 2.9-2.10 transcribed term by term (independent of the weight form in the package)."""
-    a = float(a)
-    n = len(t) + 1
-    total = 0.0
-    for i in range(1, n):                       # layers i = 1 .. n-1
-        s_prev = sum(t[: i - 1])
-        s_here = sum(t[:i])
-        if i == 1:
-            f_i = 1 + 2 * t[0] / (np.pi * a)
-        else:
-            f_i = (1 + 2 / (np.pi * a) * s_prev) * (1 + 2 / (np.pi * a) * s_here)
-        total += 2 * t[i - 1] / (f_i * np.pi * a * e[i - 1])
-    f_n = 1 + 2 / (np.pi * a) * sum(t)
-    total += 1 / (f_n * en)
-    return 1 / total
+from .reference import TABLE_2_1, eq_2_9_literal
 
 
 @pytest.mark.parametrize("state", ["dry", "wet"])

@@ -89,7 +89,8 @@ def test_nine_cases_of_table_2_2():
 def test_bad_inputs():
     with pytest.raises(InputError, match="^probe_radius = "):
         probe_on_forearm(-1.0, [0.1, 1.0], shear_strength=1e4)
-    with pytest.raises(InputError, match="^normal_load = nan"):
-        probe_on_forearm(8e-3, [0.1, np.nan], shear_strength=1e4)
+    res = probe_on_forearm(8e-3, [0.1, np.nan], shear_strength=1e4)     # flagged, not raised
+    assert list(res.valid) == [True, False] and np.isnan(res.friction_coefficient[1])
+    assert any("normal_load is not finite" in w for w in res.warnings[1])
     with pytest.raises(InputError, match="laws"):
         probe_on_forearm(8e-3, [0.1, 1.0], shear_strength=1e4, laws="mine")

@@ -4,23 +4,29 @@ report and the exit status."""
 import base64
 import dataclasses
 import json
+import subprocess
+import sys
 from html.parser import HTMLParser
 
 import numpy as np
 import pytest
 
 from tactile_friction import cli
-from tactile_friction.report import CHECKS, run_checks
-from tactile_friction.report.checks import literature_points
+from tactile_friction.data import read_table
+from tactile_friction.report import CheckSpec, Computed, all_checks, literature_points, run_checks
+from tactile_friction.report.checks import registry
 from tactile_friction.report.figures import FIGURES
+from tactile_friction.report.published import Published, published_for
 
-from .conftest import TABLE_2_1
-from .test_layered import eq_2_9_literal
+from .reference import TABLE_2_1, THESIS_FINGER, eq_2_9_literal
 
+CHECKS = all_checks()
 DRY = TABLE_2_1["dry"]
 WET = TABLE_2_1["wet"]
 # thesis finger, computed from its printed parameters (Paper C Table 3, Ch 3.2.1)
-R0, N_AREA, E1N, ETA_R, A1, CI, GAMMA = 11e-3, 0.36, 47e3, 1680.0, 175e-6, 5000.0, -0.7
+R0, N_AREA, E1N, ETA_R, A1, CI, GAMMA = (THESIS_FINGER[k] for k in (
+    "radius", "area_exponent", "modulus_at_1N", "ridge_density", "ridge_half_width",
+    "micro_coefficient", "micro_exponent"))
 ALPHA = 2 / N_AREA - 3
 A0_1N = np.pi * (3 * R0 / (4 * E1N)) ** (2 / 3)
 TEXTURES = {"R5-L20": (5e-6, 20e-6), "R5-L50": (5e-6, 50e-6), "R5-L100": (5e-6, 100e-6),
@@ -200,32 +206,123 @@ def test_exit_status_and_json(tmp_path, capsys):
     assert d["agrees"] is True and "version" in d
 
 
-def test_deliberately_wrong_published_value_exits_1(tmp_path, capsys):
-    index = next(i for i, c in enumerate(CHECKS) if c.id == "finger.alpha")
-    wrong = dataclasses.replace(CHECKS[index], published=dataclasses.replace(
-        CHECKS[index].published, value=2.75))
-    original = CHECKS[index]
-    CHECKS[index] = wrong
-    try:
-        assert cli.main(["validate", "--only", "finger.alpha", "--output", str(tmp_path)]) == 1
-    finally:
-        CHECKS[index] = original
+def test_deliberately_wrong_published_value_exits_1(tmp_path, capsys, monkeypatch):
+    specs = [dataclasses.replace(c, published=dataclasses.replace(c.published, value=2.75))
+             if c.id == "finger.alpha" else c for c in CHECKS]
+    # all_checks() builds its list from this cache, however the CLI imports it
+    monkeypatch.setattr(registry, "_assembled", lambda: tuple(specs))
+    assert cli.main(["validate", "--only", "finger.alpha", "--output", str(tmp_path)]) == 1
     out = capsys.readouterr().out
     assert "finger.alpha" in out and "do not agree" in out
 
 
-def test_nothing_written_when_rendering_fails(tmp_path, monkeypatch):
+def test_nothing_written_when_rendering_fails(tmp_path, monkeypatch, capsys):
     import tactile_friction.report.figures as figures
 
     def boom(progress=None):
         raise RuntimeError("render failed")
 
     monkeypatch.setattr(figures, "render_all", boom)
-    with pytest.raises(RuntimeError):
-        cli.main(["validate", "--only", "finger.alpha", "--output", str(tmp_path / "o")])
+    # an unexpected error is reported as a bug: exit status 70
+    assert cli.main(["validate", "--only", "finger.alpha", "--output", str(tmp_path / "o")]) == 70
+    assert "render failed" in capsys.readouterr().err
     assert not any((tmp_path / "o").glob("*"))
 
 
 def test_unknown_check_id(capsys, tmp_path):
     assert cli.main(["validate", "--only", "nope", "--output", str(tmp_path)]) == 2
     assert "matches no check id" in capsys.readouterr().err
+
+
+# -- the registry and the published-values table ----------------------------------------------
+
+# checks whose published value comes from another bundled table, not published_values.csv
+FROM_OTHER_TABLES = ("literature.", "texture.mu-dry-", "texture.mu-damp-")
+
+
+def test_published_values_table_and_checks_match_one_to_one():
+    rows = [r["id"] for r in read_table("published_values")]
+    ids = [c.id for c in CHECKS]
+    assert len(set(ids)) == len(ids), "duplicate check ids"
+    assert len(set(rows)) == len(rows), "duplicate rows in published_values.csv"
+    assert set(rows) <= set(ids), f"orphan rows: {sorted(set(rows) - set(ids))}"
+    for c in CHECKS:
+        if c.id.startswith(FROM_OTHER_TABLES):
+            assert c.id not in rows, c.id
+        else:
+            assert c.id in rows, f"{c.id} has no row in published_values.csv"
+            assert c.published == published_for(c.id)
+
+
+def test_published_values_without_a_value_are_computed_references():
+    for c in CHECKS:
+        if c.id.startswith(FROM_OTHER_TABLES):
+            continue
+        needs_value = c.published.rule in ("decimals", "relative", "order", "greater")
+        if needs_value and c.published.value is None:
+            out = c.compute()
+            assert out.reference is not None, f"{c.id}: no printed value and no reference"
+    assert published_for("skin.ch23-meso-constant").value is None
+    with pytest.raises(KeyError, match="nope"):
+        published_for("nope")
+
+
+def test_literature_checks_follow_the_literature_table():
+    points = literature_points()
+    lit = [c for c in CHECKS if c.id.startswith("literature.")]
+    assert [c.id for c in lit] == [f"literature.{p.id}" for p in points]
+    assert [c.published.value for c in lit] == [p.modulus / 1e3 for p in points]
+
+
+def test_all_checks_returns_a_fresh_list():
+    first = all_checks()
+    first.clear()
+    assert [c.id for c in all_checks()] == [c.id for c in CHECKS]
+
+
+def test_computed_agrees_override_and_reference():
+    def spec(published, computed):
+        return CheckSpec("x", "test", "1", published, lambda: computed, "test")
+
+    decimals = Published("1.0", "test", "decimals", value=1.0, decimals=1)
+    ok, overridden = run_checks([spec(decimals, Computed(1.02, "n")),
+                                 spec(decimals, Computed(1.02, "n", agrees=False))])
+    assert ok.agrees and not overridden.agrees
+    (forced,) = run_checks([spec(decimals, Computed(5.0, "n", agrees=True))])
+    assert forced.agrees and forced.computed == 5.0
+
+    relative = Published("the curve", "test", "relative", tolerance=0.1)
+    near, far = run_checks([spec(relative, Computed(1.05, "n", reference=1.0)),
+                            spec(relative, Computed(1.05, "n", reference=2.0))])
+    assert near.agrees and near.published.value == 1.0
+    assert not far.agrees and far.published.value == 2.0
+    assert near.as_json()["published"]["value"] == 1.0
+    with pytest.raises(ValueError, match="reference and a printed value"):
+        run_checks([spec(decimals, Computed(1.0, "n", reference=1.0))])
+
+
+_IMPORT_PROBE = """
+import importlib, pkgutil, sys
+from tactile_friction import data
+
+def import_tree(name, skip=()):
+    package = importlib.import_module(name)
+    for m in pkgutil.iter_modules(package.__path__, name + "."):
+        if not m.name.startswith(skip):
+            (import_tree if m.ispkg else importlib.import_module)(m.name)
+
+# first everything the report depends on (some of it reads tables at import), then the report
+import_tree("tactile_friction", skip=("tactile_friction.report", "tactile_friction.cli"))
+assert "tactile_friction.report" not in sys.modules
+before = data._read.cache_info()
+import_tree("tactile_friction.report")
+after = data._read.cache_info()
+print(before.hits, before.misses, after.hits, after.misses)
+"""
+
+
+def test_importing_the_report_reads_no_table():
+    out = subprocess.run([sys.executable, "-c", _IMPORT_PROBE], capture_output=True, text=True,
+                         check=True).stdout.split()
+    hits0, misses0, hits1, misses1 = map(int, out)
+    assert (hits1, misses1) == (hits0, misses0)

@@ -5,33 +5,16 @@ from __future__ import annotations
 import numpy as np
 
 from .bodies.condition import skin_condition
-from .bodies.finger import Fingerpad, finger_preset
+from .bodies.finger import Fingerpad
+from .bodies.finger_file import resolve_finger
 from .bodies.texture import texture_preset
-from .calibration import DEFAULT_LOSS_FRACTION, default_calibration
+from .calibration import DEFAULT_LOSS_FRACTION, default_calibration, resolve_shear_law
 from .friction import ShearLaw
 from .friction import shear_law as make_shear_law
 from .models.finger_on_texture import FingerTextureResult, finger_on_texture
 from .units import InputError, as_si
 
 __all__ = ["predict"]
-
-_LAW_PARAMETERS = {
-    "pressure": {"intrinsic_shear_strength": "Pa", "pressure_coefficient": ""},
-    "viscous": {"viscosity": "Pa*s", "sliding_velocity": "m/s", "film_thickness": "m"},
-    "constant": {"shear_strength_value": "Pa"},
-}
-
-
-def _resolve_finger(finger: str | Fingerpad) -> Fingerpad:
-    """A Fingerpad from an object, a preset name or a finger file (``.toml``)."""
-    if isinstance(finger, Fingerpad):
-        return finger
-    if str(finger).endswith(".toml") or "/" in str(finger):
-        from .measurement.finger_profile import read_finger_file
-
-        return read_finger_file(finger)
-    return finger_preset(finger)
-
 
 def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | None = None,
             skin: str = "normal", work_of_adhesion=None, shear_strength=None,
@@ -69,10 +52,15 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
         ``tactile finger-profile`` (``.toml``) or a Fingerpad.
     deformation_load : {"applied", "apparent"}
         Load in the deformation term (Eq 3.9 as printed, or the total apparent load).
+    **shear_parameters
+        Parameters of the named ``shear_law`` (see its ``PARAMETERS``; texts with units are
+        accepted, e.g. ``intrinsic_shear_strength="1 kPa"``).
 
+    Notes
+    -----
     With neither ``shear_strength`` nor ``shear_law`` the default calibration applies: the
     shear-strength law with the lowest leave-one-out error on the thesis's dry-skin measurements
-    (:func:`tactile_friction.fitting.best_calibration`; with a ``loss_fraction`` other than the
+    (:func:`tactile_friction.calibration.best_calibration`; with a ``loss_fraction`` other than the
     default, the least-squares constant at that loss fraction); its provenance is recorded in
     ``result.inputs["calibration"]``.
     """
@@ -93,42 +81,23 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
         work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
     beta = DEFAULT_LOSS_FRACTION if loss_fraction is None else as_si(
         loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0, min_inclusive=True)
-    fp = _resolve_finger(finger)
+    fp = resolve_finger(finger)
 
-    calibration = None
-    law: ShearLaw | None = None
-    tau = None
     if shear_strength is not None and shear_law is not None:
         raise InputError("give shear_strength (a constant) or shear_law, not both")
-    if shear_strength is not None:
-        tau = as_si(shear_strength, "shear_strength", "Pa", min_inclusive=True)
-    elif shear_law is not None:
-        if isinstance(shear_law, ShearLaw):
-            law = shear_law
-        else:
-            expected = _LAW_PARAMETERS.get(shear_law)
-            if expected is None:
-                raise InputError(f"shear_law = {shear_law!r} is unknown: expected one of "
-                                 f"{', '.join(_LAW_PARAMETERS)}")
-            unknown = set(shear_parameters) - set(expected)
-            if unknown:
-                raise InputError(f"shear_law {shear_law!r} takes {', '.join(expected)}; "
-                                 f"unknown: {', '.join(sorted(unknown))}")
-            params = {k: as_si(v, k, expected[k], min_inclusive=True)
-                      for k, v in shear_parameters.items()}
-            law = make_shear_law(shear_law, **params)
+    if shear_law is None and shear_parameters:
+        raise InputError(f"unexpected arguments: {', '.join(sorted(shear_parameters))} (law "
+                         "parameters go with shear_law)")
+    tau = None if shear_strength is None else as_si(shear_strength, "shear_strength", "Pa",
+                                                    min_inclusive=True)
+    law = shear_law if isinstance(shear_law, ShearLaw) or shear_law is None else \
+        make_shear_law(shear_law, **shear_parameters)
+    if tau is None and law is None and loss_fraction is not None:
+        # the best law was fitted at beta = 0.55: refit the constant at this beta
+        cal = default_calibration(float(np.mean(beta)))
+        tau, calibration = cal.shear_strength, cal.provenance
     else:
-        if shear_parameters:
-            raise InputError(f"unexpected arguments: {', '.join(sorted(shear_parameters))}")
-        if loss_fraction is None:
-            from .fitting import best_calibration
-
-            best, calibration = best_calibration()
-            law = best.shear_law()
-        else:       # the best law was fitted at beta = 0.55: refit the constant at this beta
-            cal = default_calibration(float(np.mean(beta)))
-            tau = cal.shear_strength
-            calibration = cal.provenance
+        tau, law, calibration = resolve_shear_law(tau, law)
 
     heights = {}
     if tex is not None:

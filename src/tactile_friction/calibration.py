@@ -1,28 +1,466 @@
-r"""Default calibration of the shear strength on the bundled thesis measurements.
+r"""Calibration: fit the model to measured coefficients of friction (``tactile fit``).
 
-The thesis fits the interfacial shear strength per sample (1.4-4.5 MPa, Ch 4.2) with
-beta = 0.55 and W12 = 20 mN/m. For prediction one value is needed: the default is the
-least-squares shear strength over the five dry-skin textures of ``measured_friction.csv``
-(Ch 4.2). Because mu = tau A_real/F + mu_def is linear in tau, the least-squares value is
-closed-form: :math:`\tau = \sum x_k(\mu_k - \mu_{def,k})/\sum x_k^2` with
-:math:`x_k = A_{real,k}/F_k`.
+The data are points (tip radius, spacing, normal load, skin state, measured mu). The model is
+the fingerpad-on-texture chain (Eq 3.2-3.9) with a shear-strength law from the registry
+:data:`tactile_friction.friction.SHEAR_LAWS` (Paper A Eq 11-12; the thesis's reading is the
+constant). Fitted: the law's fitted parameters (``LawParameter.fitted``), and optionally the loss
+fraction and a work of adhesion per skin state.
+
+* ``constant``: tau;
+* ``pressure``: tau = tau0 + alpha p, p = F/A_real (Paper A Eq 12);
+* ``viscous``: tau = eta v / t with eta = 0.17 Pa s and v = 10 mm/s (Paper A, Ch 4.1.2), fitted
+  film thickness t. Over data at one sliding speed it fits exactly as ``constant`` does; it is
+  kept so that its film thickness can be compared with the 17-44 nm of Paper A.
+
+Residuals are relative, (mu_model - mu)/mu, so that damp (mu ~ 1.5) and dry (mu ~ 0.4) points
+weigh alike. Standard errors from the Jacobian at the optimum, s^2 (J^T J)^-1 with
+s^2 = sum r^2/(n - p). Leave-one-out: each point is predicted by a fit to the others; the mean
+absolute relative error ranks the laws (``best``).
+
+The thesis fits the shear strength per sample (1.4-4.5 MPa, Ch 4.2) with beta = 0.55 and
+W12 = 20 mN/m: :func:`per_sample_shear_strength`. :func:`default_calibration` is the
+least-squares constant over the five dry textures, closed-form because mu = tau A_real/F + mu_def
+is linear in tau: :math:`\tau = \sum x_k(\mu_k - \mu_{def,k})/\sum x_k^2`, :math:`x_k =
+A_{real,k}/F_k`. :func:`best_calibration` is the law with the lowest leave-one-out error, the
+default of ``predict``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import lru_cache
+import json
+from dataclasses import dataclass, field
+from functools import cache, lru_cache
+from pathlib import Path
 
 import numpy as np
+from scipy import optimize
 
+from .bodies.condition import skin_condition
+from .bodies.finger_file import resolve_finger
+from .bodies.texture import texture_preset
+from .data import read_table
+from .friction import SHEAR_LAWS, ShearLaw
 from .models.finger_on_texture import (
     DEFAULT_LOSS_FRACTION,
     DEFAULT_WORK_OF_ADHESION,
     finger_on_texture,
 )
+from .units import InputError
 
-__all__ = ["Calibration", "DEFAULT_LOSS_FRACTION", "default_calibration",
-           "per_sample_shear_strength"]
+__all__ = ["Calibration", "DEFAULT_LOSS_FRACTION", "FitData", "FitResult", "LawFit",
+           "best_calibration", "compare_laws", "default_calibration", "fit_law",
+           "load_fit_data", "parity_plot", "per_sample_shear_strength", "resolve_shear_law",
+           "thesis_fit_data"]
+
+
+# -- data ---------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class FitData:
+    """Measured points to fit (SI)."""
+
+    tip_radius: np.ndarray
+    spacing: np.ndarray
+    normal_load: np.ndarray
+    skin: tuple[str, ...]
+    friction_coefficient: np.ndarray
+    labels: tuple[str, ...]
+    sources: tuple[str, ...]
+
+    def __len__(self):
+        return self.friction_coefficient.size
+
+    def subset(self, keep) -> FitData:
+        """The points selected by a boolean mask or an index array."""
+        keep = np.asarray(keep)
+        idx = np.flatnonzero(keep) if keep.dtype == bool else keep
+        return FitData(self.tip_radius[idx], self.spacing[idx], self.normal_load[idx],
+                       tuple(self.skin[i] for i in idx), self.friction_coefficient[idx],
+                       tuple(self.labels[i] for i in idx), tuple(self.sources[i] for i in idx))
+
+    def describe(self) -> list[dict]:
+        """One dictionary per point (SI), for JSON output."""
+        return [{"label": lab, "tip_radius": float(r), "spacing": float(s),
+                 "normal_load": float(f), "skin": sk, "friction_coefficient": float(m),
+                 "source": src}
+                for lab, r, s, f, sk, m, src in zip(self.labels, self.tip_radius, self.spacing,
+                                                    self.normal_load, self.skin,
+                                                    self.friction_coefficient, self.sources,
+                                                    strict=True)]
+
+
+def _fit_data(textures_or_geometry, normal_load, skins, mu, sources) -> FitData:
+    """FitData from per-point texture names (or (tip_radius, spacing) pairs)."""
+    r, lam, labels = [], [], []
+    for item in textures_or_geometry:
+        if isinstance(item, str):
+            t = texture_preset(item)
+            r.append(t.tip_radius)
+            lam.append(t.spacing)
+            labels.append(t.name)
+        else:
+            r.append(float(item[0]))
+            lam.append(float(item[1]))
+            labels.append(f"R {item[0] * 1e6:g} um, spacing {item[1] * 1e6:g} um")
+    f = np.asarray(normal_load, dtype=float)
+    return FitData(np.array(r), np.array(lam), f, tuple(skins), np.asarray(mu, dtype=float),
+                   tuple(f"{lab} {s} {fi:g} N" for lab, s, fi in zip(labels, skins, f,
+                                                                     strict=True)),
+                   tuple(sources))
+
+
+def thesis_fit_data(skins=("normal",)) -> FitData:
+    """The bundled measurements of Ch 4.2 (``measured_friction.csv``) for the given skin states.
+
+    Parameters
+    ----------
+    skins : tuple of str
+        Skin states to include: ``normal`` (dry, the default) and/or ``damp``.
+    """
+    rows = [r for r in read_table("measured_friction") if r["skin"] in skins]
+    if not rows:
+        raise InputError(f"no bundled measurements for skin {', '.join(skins)} (available: "
+                         "normal, damp)")
+    return _fit_data([r["texture"] for r in rows], [float(r["normal_load"]) for r in rows],
+                     [r["skin"] for r in rows],
+                     [float(r["friction_coefficient"]) for r in rows],
+                     [r["source"] for r in rows])
+
+
+def _analyze_json_data(p: Path, texture: str | None, skin: str) -> FitData:
+    try:
+        doc = json.loads(p.read_text(encoding="utf-8"))
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise InputError(f"data = {str(p)!r} is not valid JSON: {exc}") from None
+    if texture is None:
+        raise InputError("analyze output has no texture geometry: give --texture NAME")
+    files = [f for f in doc.get("files", []) if f.get("friction_coefficient") is not None]
+    if not files:
+        raise InputError(f"data = {str(p)!r}: no files with a coefficient of friction")
+    loads = [float(np.mean([s["normal_load"] for s in f["strokes"]])) for f in files]
+    data = _fit_data([texture] * len(files), loads, [skin] * len(files),
+                     [float(f["friction_coefficient"]) for f in files],
+                     [f"tactile analyze: {p.name}"] * len(files))
+    return FitData(data.tip_radius, data.spacing, data.normal_load, data.skin,
+                   data.friction_coefficient, tuple(f["path"] for f in files), data.sources)
+
+
+def load_fit_data(path, *, texture: str | None = None, skin: str = "normal") -> FitData:
+    """Measurements from a CSV or from ``tactile analyze --format json`` output.
+
+    CSV columns (read by :func:`tactile_friction.measurement.io.read_columns`): ``texture`` (a
+    preset) or ``tip_radius [um]`` and ``spacing [um]``; ``normal_load [N]``;
+    ``friction_coefficient``; optional ``skin`` (default ``skin``). JSON (analyze output): one
+    point per file, at its mean normal load; ``texture`` names the texture of every file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The data file.
+    texture : str, optional
+        Texture preset for analyze output (required there).
+    skin : str
+        Skin state of points without one.
+    """
+    from .measurement.io import MeasurementFileError, read_columns
+
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(f"data = {str(p)!r}: no such file")
+    if p.suffix.lower() == ".json":
+        return _analyze_json_data(p, texture, skin)
+    columns = {"texture": ("texture", ""), "tip_radius": ("tip_radius", "m"),
+               "spacing": ("spacing", "m"), "normal_load": ("normal_load", "N"),
+               "friction_coefficient": ("friction_coefficient", ""), "skin": ("skin", "")}
+    values, lines = read_columns(p, columns, optional=("texture", "tip_radius", "spacing", "skin"),
+                                 text=("texture", "skin"), allow_empty=("tip_radius", "spacing"),
+                                 min_rows=1)
+    n = lines.size
+    names = values["texture"] if values["texture"] is not None else np.full(n, "")
+    if values["texture"] is None and values["tip_radius"] is None:
+        raise MeasurementFileError(p, int(lines[0]) - 1, "expected a texture column or "
+                                   "tip_radius [um] and spacing [um]")
+    geometry = []
+    for k in range(n):
+        if names[k]:
+            geometry.append(str(names[k]))
+            continue
+        rk = values["tip_radius"][k] if values["tip_radius"] is not None else np.nan
+        sk = values["spacing"][k] if values["spacing"] is not None else np.nan
+        if not (np.isfinite(rk) and np.isfinite(sk)):
+            raise MeasurementFileError(p, int(lines[k]), "give a texture or both tip_radius "
+                                       "and spacing")
+        geometry.append((rk, sk))
+    mu = values["friction_coefficient"]
+    bad = np.flatnonzero(~(mu > 0))
+    if bad.size:
+        raise MeasurementFileError(p, int(lines[bad[0]]), f"friction_coefficient = "
+                                   f"{mu[bad[0]]:g} is out of range: expected > 0")
+    skins = [s or skin for s in values["skin"]] if values["skin"] is not None else [skin] * n
+    try:
+        return _fit_data(geometry, values["normal_load"], skins, mu, [str(p)] * n)
+    except InputError as exc:
+        raise MeasurementFileError(p, None, str(exc)) from None
+
+
+# -- fitting ------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class LawFit:
+    """One law fitted to one data set."""
+
+    name: str
+    parameters: dict             # name -> (value, standard error)
+    units: dict
+    predicted: np.ndarray
+    residuals: np.ndarray        # mu_model - mu
+    rmse: float
+    loo_mean_abs_relative_error: float
+    loo_predicted: np.ndarray
+    fitted: tuple[str, ...]
+
+    def shear_law(self) -> ShearLaw:
+        """The fitted law as an object of the registry."""
+        cls = SHEAR_LAWS[self.name]
+        return cls(**{p.name: self.parameters[p.name][0] for p in cls.fitted_parameters()})
+
+    def as_json(self) -> dict:
+        """SI values with their standard errors and units, for JSON output."""
+        return {"name": self.name,
+                "parameters": {k: {"value": v, "standard_error": se, "unit": self.units[k]}
+                               for k, (v, se) in self.parameters.items()},
+                "rmse": self.rmse, "loo_mean_abs_relative_error":
+                    self.loo_mean_abs_relative_error,
+                "predicted": self.predicted.tolist(), "residuals": self.residuals.tolist(),
+                "loo_predicted": self.loo_predicted.tolist()}
+
+
+@dataclass(frozen=True)
+class FitResult:
+    """Every law fitted to one data set, and the best by leave-one-out."""
+
+    laws: tuple[LawFit, ...]
+    best: str
+    data: FitData
+    finger: str
+    options: dict = field(default_factory=dict)
+
+    def law(self, name: str) -> LawFit:
+        """The fit of the law ``name``."""
+        return next(lf for lf in self.laws if lf.name == name)
+
+
+@dataclass(frozen=True)
+class _Problem:
+    """What is fitted: the law's fitted parameters, then beta, then one W12 per skin state."""
+
+    law: type[ShearLaw]
+    skins: tuple[str, ...]
+    fit_loss: bool
+    fit_w: bool
+
+    @property
+    def names(self) -> list[str]:
+        return ([p.name for p in self.law.fitted_parameters()]
+                + (["loss_fraction"] if self.fit_loss else [])
+                + ([f"work_of_adhesion[{s}]" for s in self.skins] if self.fit_w else []))
+
+    @property
+    def units(self) -> dict[str, str]:
+        out = {p.name: p.unit or "1" for p in self.law.fitted_parameters()}
+        return {**out, **{n: "1" if n == "loss_fraction" else "N/m"
+                          for n in self.names if n not in out}}
+
+    def start_and_bounds(self):
+        law_p = self.law.fitted_parameters()
+        init = [p.initial for p in law_p]
+        lo = [p.lower for p in law_p]
+        hi = [p.upper for p in law_p]
+        if self.fit_loss:
+            init, lo, hi = init + [DEFAULT_LOSS_FRACTION], lo + [0.0], hi + [1.0]
+        if self.fit_w:
+            w = [skin_condition(s).work_of_adhesion for s in self.skins]
+            init, lo, hi = init + w, lo + [0.0] * len(w), hi + [1.0] * len(w)
+        return np.array(init, float), np.array(lo, float), np.array(hi, float)
+
+    def predict(self, theta, data: FitData, finger) -> np.ndarray:
+        k = len(self.law.fitted_parameters())
+        law = self.law(**dict(zip([p.name for p in self.law.fitted_parameters()], theta[:k],
+                                  strict=True)))
+        beta = theta[k] if self.fit_loss else DEFAULT_LOSS_FRACTION
+        w = {s: skin_condition(s).work_of_adhesion for s in self.skins}
+        if self.fit_w:
+            w = dict(zip(self.skins, theta[k + int(self.fit_loss):], strict=True))
+        res = finger_on_texture(data.tip_radius, data.spacing, data.normal_load,
+                                work_of_adhesion=np.array([w[s] for s in data.skin]),
+                                shear_law=law, loss_fraction=beta, finger=finger)
+        return np.asarray(res.friction_coefficient, dtype=float)
+
+
+def _solve(problem: _Problem, data: FitData, finger, x0=None):
+    init, lo, hi = problem.start_and_bounds()
+    x0 = init if x0 is None else np.asarray(x0, dtype=float)
+    scale = np.where(init > 0, init, 1.0)
+
+    def resid(z):
+        return (problem.predict(z * scale, data, finger) - data.friction_coefficient) \
+            / data.friction_coefficient
+
+    sol = optimize.least_squares(resid, x0 / scale, bounds=(lo / scale, hi / scale),
+                                 x_scale="jac", xtol=1e-12, ftol=1e-12, gtol=1e-12)
+    theta = sol.x * scale
+    n, p = len(data), theta.size
+    cov = np.full((p, p), np.nan)
+    if n > p:
+        s2 = float(sol.fun @ sol.fun) / (n - p)
+        jac = sol.jac / scale
+        try:
+            cov = np.linalg.inv(jac.T @ jac) * s2
+        except np.linalg.LinAlgError:
+            pass
+    return theta, cov
+
+
+def fit_law(name: str, data: FitData, *, finger="thesis-index",
+            fit_loss_fraction: bool = False, fit_work_of_adhesion: bool = False) -> LawFit:
+    """Fit one shear-strength law (see the module docstring) and cross-validate it.
+
+    Parameters
+    ----------
+    name : str
+        A law of :data:`tactile_friction.friction.SHEAR_LAWS`.
+    data : FitData
+        The measurements.
+    finger : Fingerpad or str
+        The fingerpad of the measurements: a preset name, a finger file or a Fingerpad.
+    fit_loss_fraction : bool
+        Also fit beta (else 0.55, Ch 4.2).
+    fit_work_of_adhesion : bool
+        Also fit one W12 per skin state (else that of the state, ``bodies.condition``).
+    """
+    if name not in SHEAR_LAWS:
+        raise InputError(f"law = {name!r} is unknown: expected one of {', '.join(SHEAR_LAWS)}")
+    fp = resolve_finger(finger)
+    problem = _Problem(SHEAR_LAWS[name], tuple(dict.fromkeys(data.skin)), fit_loss_fraction,
+                       fit_work_of_adhesion)
+    n_par = len(problem.names)
+    if len(data) <= n_par:
+        raise InputError(f"{len(data)} data points cannot determine {n_par} parameters of the "
+                         f"{name!r} law: give more points or fit fewer parameters")
+    theta, cov = _solve(problem, data, fp)
+    pred = problem.predict(theta, data, fp)
+    loo = np.full(len(data), np.nan)
+    for i in range(len(data)):
+        sub = data.subset(np.arange(len(data)) != i)
+        if len(sub) <= n_par or (fit_work_of_adhesion and set(sub.skin) != set(data.skin)):
+            continue
+        th, _ = _solve(problem, sub, fp, x0=theta)
+        loo[i] = problem.predict(th, data.subset([i]), fp)[0]
+    se = np.sqrt(np.diag(cov)) if np.all(np.isfinite(cov)) else np.full(theta.size, np.nan)
+    resid = pred - data.friction_coefficient
+    rel = np.abs(loo - data.friction_coefficient) / data.friction_coefficient
+    return LawFit(name, {k: (float(v), float(e)) for k, v, e in zip(problem.names, theta, se,
+                                                                     strict=True)},
+                  problem.units, pred, resid, float(np.sqrt(np.mean(resid**2))),
+                  float(np.nanmean(rel)) if np.isfinite(rel).any() else float("nan"), loo,
+                  tuple(problem.names))
+
+
+def compare_laws(data: FitData | None = None, *, laws=tuple(SHEAR_LAWS), finger="thesis-index",
+                 fit_loss_fraction: bool = False,
+                 fit_work_of_adhesion: bool = False) -> FitResult:
+    """Fit every law in ``laws`` to ``data`` and rank them by leave-one-out error.
+
+    Parameters
+    ----------
+    data : FitData, optional
+        The measurements; the thesis's dry-skin points (Ch 4.2) by default.
+    laws : tuple of str
+        Law names of :data:`tactile_friction.friction.SHEAR_LAWS` (all by default).
+    finger : Fingerpad or str
+        The fingerpad of the measurements.
+    fit_loss_fraction : bool
+        Also fit beta.
+    fit_work_of_adhesion : bool
+        Also fit one W12 per skin state.
+    """
+    data = thesis_fit_data() if data is None else data
+    fits = tuple(fit_law(name, data, finger=finger, fit_loss_fraction=fit_loss_fraction,
+                         fit_work_of_adhesion=fit_work_of_adhesion) for name in laws)
+    scored = [f for f in fits if np.isfinite(f.loo_mean_abs_relative_error)]
+    best = min(scored or fits, key=lambda f: (f.loo_mean_abs_relative_error, len(f.parameters)))
+    return FitResult(fits, best.name, data, resolve_finger(finger).name,
+                     {"fit_loss_fraction": fit_loss_fraction,
+                      "fit_work_of_adhesion": fit_work_of_adhesion})
+
+
+@cache
+def best_calibration() -> tuple[LawFit, str]:
+    """The best-supported calibration on the bundled thesis data, and its provenance text."""
+    res = compare_laws()
+    best = res.law(res.best)
+    params = ", ".join(f"{k} = {v:.4g}" for k, (v, _) in best.parameters.items())
+    return best, (f"shear law '{best.name}' ({params}) fitted to the {len(res.data)} dry-skin "
+                  f"textures of Thesis Ch 4.2 (beta = {DEFAULT_LOSS_FRACTION:g}, W12 = "
+                  f"{DEFAULT_WORK_OF_ADHESION * 1e3:g} mN/m); best of "
+                  f"{', '.join(f.name for f in res.laws)} by leave-one-out error "
+                  f"({best.loo_mean_abs_relative_error:.1%}); see 'tactile fit'")
+
+
+def resolve_shear_law(shear_strength=None, shear_law: ShearLaw | None = None):
+    """The shear-strength inputs of a chain, with the default calibration filled in.
+
+    Returns ``(shear_strength, shear_law, provenance)``: what was given, or, with neither, the
+    best law of :func:`best_calibration` and its provenance text (None when given).
+
+    Parameters
+    ----------
+    shear_strength : array_like, optional
+        A constant shear strength [Pa].
+    shear_law : ShearLaw, optional
+        A law object of :data:`tactile_friction.friction.SHEAR_LAWS`.
+    """
+    if shear_strength is None and shear_law is None:
+        best, provenance = best_calibration()
+        return None, best.shear_law(), provenance
+    return shear_strength, shear_law, None
+
+
+def parity_plot(result: FitResult) -> bytes:
+    """PNG of measured against fitted (dots) and left-out (crosses) mu, one colour per law.
+
+    Parameters
+    ----------
+    result : FitResult
+        The output of :func:`compare_laws`.
+    """
+    import io
+
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(5.5, 5))
+    ax = fig.subplots()
+    m = result.data.friction_coefficient
+    for i, lf in enumerate(result.laws):
+        ax.plot(m, lf.predicted, "o", color=f"C{i}", label=f"{lf.name} (RMSE {lf.rmse:.3f})")
+        ax.plot(m, lf.loo_predicted, "x", color=f"C{i}",
+                label=f"{lf.name} left out ({lf.loo_mean_abs_relative_error:.0%})")
+    lim = [0, 1.15 * max(m.max(), max(np.nanmax(lf.predicted) for lf in result.laws))]
+    ax.plot(lim, lim, "k:", lw=1)
+    ax.set_xlim(lim)
+    ax.set_ylim(lim)
+    ax.set_xlabel("measured coefficient of friction [-]")
+    ax.set_ylabel("model [-]")
+    ax.set_title(f"tactile fit: best law '{result.best}' (leave-one-out)")
+    ax.legend(fontsize=7)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
+    return buf.getvalue()
+
+
+# -- the constant shear strength of the thesis --------------------------------------------------
 
 
 @dataclass(frozen=True)
@@ -40,8 +478,6 @@ class Calibration:
 
 def _dry_terms(loss_fraction: float, work_of_adhesion: float | None):
     """x = A_real/F and mu - mu_def of the dry-skin points, one vectorised chain call."""
-    from .fitting import thesis_fit_data
-
     data = thesis_fit_data(("normal",))
     w = DEFAULT_WORK_OF_ADHESION if work_of_adhesion is None else work_of_adhesion
     res = finger_on_texture(data.tip_radius, data.spacing, data.normal_load, work_of_adhesion=w,
@@ -57,6 +493,13 @@ def per_sample_shear_strength(loss_fraction: float = DEFAULT_LOSS_FRACTION,
 
     Eq 3.9 solved for tau: tau = (mu - mu_def) F / A_real. Returns a list of
     (texture, measured mu, tau [Pa]).
+
+    Parameters
+    ----------
+    loss_fraction : float
+        beta [-]; 0.55 (Ch 4.2).
+    work_of_adhesion : float, optional
+        W12 [N/m]; 20 mN/m (Paper C Table 3) by default.
     """
     data, x, y, _ = _dry_terms(loss_fraction, work_of_adhesion)
     return [(label.split()[0], float(mu), float(tau))
@@ -66,7 +509,15 @@ def per_sample_shear_strength(loss_fraction: float = DEFAULT_LOSS_FRACTION,
 @lru_cache(maxsize=8)
 def default_calibration(loss_fraction: float = DEFAULT_LOSS_FRACTION,
                         work_of_adhesion: float | None = None) -> Calibration:
-    """Least-squares constant shear strength over the dry-skin textures of Ch 4.2."""
+    """Least-squares constant shear strength over the dry-skin textures of Ch 4.2.
+
+    Parameters
+    ----------
+    loss_fraction : float
+        beta [-] at which tau is fitted; 0.55 (Ch 4.2).
+    work_of_adhesion : float, optional
+        W12 [N/m]; 20 mN/m (Paper C Table 3) by default.
+    """
     data, x, y, w = _dry_terms(loss_fraction, work_of_adhesion)
     tau = float(np.sum(x * y) / np.sum(x * x))
     resid = y - tau * x

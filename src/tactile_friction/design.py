@@ -20,9 +20,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from .bodies.condition import SKIN_CONDITIONS, skin_condition
-from .bodies.finger import Fingerpad, finger_preset
+from .bodies.finger import Fingerpad
+from .bodies.finger_file import resolve_finger
+from .calibration import resolve_shear_law
 from .models.finger_on_texture import DEFAULT_LOSS_FRACTION, finger_on_texture
 from .units import InputError
+from .variability import VARIABLE_INPUTS, friction_coefficient_draws, sample_inputs
 
 __all__ = ["Design", "SADDLE_FRACTION", "design_textures"]
 
@@ -92,11 +95,8 @@ def design_textures(target, *, tolerance: float = 0.05, normal_load: float = 1.0
             raise InputError(f"{name} = ({a:g}, {b:g}) m is out of range: expected 0 < min < max")
     if grid < 2 or top < 1:
         raise InputError("grid must be >= 2 and top >= 1")
-    fp = finger_preset(finger) if isinstance(finger, str) else finger
-    if shear_law is None and shear_strength is None:
-        from .fitting import best_calibration
-
-        shear_law = best_calibration()[0].shear_law()
+    fp = resolve_finger(finger)
+    shear_strength, shear_law, _ = resolve_shear_law(shear_strength, shear_law)
     w_target = skin_condition(skin).work_of_adhesion
     r = np.geomspace(*tip_radius_range, grid)[:, None]
     lam = np.geomspace(*spacing_range, grid)[None, :]
@@ -113,14 +113,15 @@ def design_textures(target, *, tolerance: float = 0.05, normal_load: float = 1.0
     if ii.size == 0:
         return []
     centre = 0.5 * (lo + hi)
-    from .variability import VARIABLE_INPUTS, _evaluate, sample_inputs
 
     # the work-of-adhesion spread of Ch 2.2.3 is that of untreated skin
     params = tuple(p for p in VARIABLE_INPUTS if p != "work_of_adhesion" or skin == "normal")
     cand_r, cand_l = r[ii, 0], lam[0, jj]
     draws = sample_inputs(samples, seed=seed, parameters=params, finger=fp)
-    mc = _evaluate(draws, cand_r, cand_l, normal_load, shear_law, shear_strength, fp,
-                   w_target, DEFAULT_LOSS_FRACTION)
+    mc = friction_coefficient_draws(draws, cand_r, cand_l, normal_load, shear_law=shear_law,
+                                    shear_strength=shear_strength, finger=fp,
+                                    work_of_adhesion=w_target,
+                                    loss_fraction=DEFAULT_LOSS_FRACTION)
     prob = np.mean((mc >= lo) & (mc <= hi), axis=0)
     p05, p95 = np.nanpercentile(mc, [5, 95], axis=0)
     dep = np.max([np.abs(np.asarray(st.friction_coefficient)[ii, jj] - centre)

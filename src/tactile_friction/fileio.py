@@ -4,26 +4,64 @@ from __future__ import annotations
 
 import os
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
-__all__ = ["write_atomic"]
+__all__ = ["atomic_path", "write_atomic"]
 
 
-def write_atomic(path, data: str | bytes) -> Path:
-    """Write ``data`` to ``path`` through a temporary file in the same directory and a rename,
-    so that a reader never sees a partial file and a failure leaves no file behind."""
-    path = Path(path)
+def _temporary_beside(path: Path) -> str:
+    """A new, uniquely named empty file in the directory of ``path`` (created with mode 600)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    return tmp
+
+
+def _publish(tmp: str, path: Path) -> None:
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)
+    os.replace(tmp, path)
+
+
+@contextmanager
+def atomic_path(path):
+    """A temporary path beside ``path`` for a writer that wants a file name (netCDF, savefig);
+    on a clean exit it is moved onto ``path``, on an error it is removed.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        Destination; missing parent directories are created.
+    """
+    path = Path(path)
+    tmp = _temporary_beside(path)
     try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
+        yield Path(tmp)
+        _publish(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
-    return path
+
+
+def write_atomic(path, data: str | bytes) -> Path:
+    """Write ``data`` to ``path`` through a temporary file in the same directory and a rename,
+    so that a reader never sees a partial file and a failure leaves no file behind.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        Destination; missing parent directories are created.
+    data : str or bytes
+        Content; text is written as UTF-8.
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``.
+    """
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(data.encode("utf-8") if isinstance(data, str) else data)
+    return Path(path)

@@ -9,17 +9,21 @@ passes through.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
 from .units import InputError, as_si, check_array
 
 __all__ = [
-    "ConstantShear", "PressureDependentShear", "SHEAR_LAWS", "ShearLaw", "ViscousFilmShear",
+    "ConstantShear", "LawParameter", "PressureDependentShear", "SHEAR_LAWS", "ShearLaw",
+    "ViscousFilmShear",
     "adhesion_friction_force", "apparent_friction_coefficient", "deformation_friction_force",
     "friction_coefficient", "lipid_film_thickness", "pressure_dependent_shear_strength",
-    "real_friction_coefficient", "two_term_friction_force", "viscous_shear_strength",
+    "real_friction_coefficient", "shear_law", "two_term_friction_force",
+    "viscous_shear_strength",
 ]
 
 
@@ -65,6 +69,19 @@ def two_term_friction_force(shear_strength, real_contact_area, loss_fraction,
     r"""Two-term friction force, Eq 2.2 with 2.3-2.4 (Eq 2.28, 3.9) [N].
 
     .. math:: F_\mu = \tau A_{real} + \tfrac{3}{16}\beta\,\frac{a}{R}\,F
+
+    Parameters
+    ----------
+    shear_strength : array_like
+        Interfacial shear strength tau [Pa], >= 0.
+    real_contact_area : array_like
+        Real contact area A_real [m^2], >= 0.
+    loss_fraction : array_like
+        Viscoelastic loss fraction beta [-], 0 to 1.
+    relative_indentation : array_like
+        Contact radius over asperity radius a/R [-], >= 0.
+    normal_load : array_like
+        Normal load F [N], >= 0.
     """
     return (adhesion_friction_force(shear_strength, real_contact_area)
             + deformation_friction_force(loss_fraction, relative_indentation, normal_load))
@@ -177,39 +194,79 @@ def lipid_film_thickness(surface_lipid_content, density=900.0):
     return ssl / rho
 
 
-# -- shear-strength laws as small objects (used by the model chains and calibration) ----------
+# -- shear-strength laws as small objects: the one registry of law names and parameters ------
+
+
+@dataclass(frozen=True)
+class LawParameter:
+    """One parameter of a shear-strength law: its unit, valid range and fitting bounds.
+
+    ``fitted`` parameters are those ``tactile fit`` adjusts (from ``initial`` within
+    ``lower``-``upper``); the others keep their default (the value the source gives) during a fit.
+    """
+
+    name: str
+    unit: str                  # SI unit, "" for a number
+    description: str
+    initial: float             # start of a fit [SI]
+    lower: float               # fit bounds [SI]
+    upper: float
+    min_inclusive: bool = True  # whether zero is a valid value
+    fitted: bool = True
 
 
 class ShearLaw:
-    """A shear-strength law tau(real_contact_area, normal_load) [Pa]."""
+    """A shear-strength law tau(real_contact_area, normal_load) [Pa].
+
+    Subclasses are frozen dataclasses whose fields are exactly their :attr:`PARAMETERS`, so that
+    ``shear_law(law.name, **law.parameters())`` rebuilds the same law.
+    """
 
     name = "abstract"
+    PARAMETERS: ClassVar[tuple[LawParameter, ...]] = ()
 
-    def shear_strength(self, real_contact_area, normal_load):  # pragma: no cover - interface
+    def __post_init__(self):
+        for p in self.PARAMETERS:
+            object.__setattr__(self, p.name, float(as_si(getattr(self, p.name), p.name, p.unit,
+                                                         min_inclusive=p.min_inclusive)))
+
+    def evaluate(self, real_contact_area, normal_load):  # pragma: no cover - interface
+        """Shear strength [Pa] at the given real contact area [m^2] and load [N]."""
         raise NotImplementedError
 
-    def parameters(self) -> dict[str, float]:  # pragma: no cover - interface
-        raise NotImplementedError
+    def parameters(self) -> dict[str, float]:
+        """The law's parameters by name, in SI."""
+        return {p.name: getattr(self, p.name) for p in self.PARAMETERS}
+
+    @classmethod
+    def fitted_parameters(cls) -> tuple[LawParameter, ...]:
+        """The parameters ``tactile fit`` adjusts."""
+        return tuple(p for p in cls.PARAMETERS if p.fitted)
+
+    def describe(self) -> str:
+        """The law and its parameter values as a line of text."""
+        units = {p.name: p.unit for p in self.PARAMETERS}
+        return f"{self.name} (" + ", ".join(
+            f"{k} = {v:.4g}" + (f" {units[k]}" if units[k] else "")
+            for k, v in self.parameters().items()) + ")"
+
+
+def _full(value, real_contact_area, normal_load):
+    shape = np.broadcast_shapes(np.shape(real_contact_area), np.shape(normal_load))
+    return np.full(shape, float(value))
 
 
 @dataclass(frozen=True)
 class ConstantShear(ShearLaw):
-    """Constant interfacial shear strength tau [Pa] (the thesis's reading, Ch 4.2)."""
+    """Constant interfacial shear strength tau [Pa] (the thesis's reading, Ch 4.2 Eq 3.9)."""
 
-    shear_strength_value: float
+    shear_strength: float
     name = "constant"
+    PARAMETERS = (LawParameter("shear_strength", "Pa", "interfacial shear strength tau",
+                               2e6, 0.0, 1e9),)
 
-    def __post_init__(self):
-        object.__setattr__(self, "shear_strength_value",
-                           float(as_si(self.shear_strength_value, "shear_strength", "Pa",
-                                       min_inclusive=True)))
-
-    def shear_strength(self, real_contact_area, normal_load):
-        shape = np.broadcast_shapes(np.shape(real_contact_area), np.shape(normal_load))
-        return np.full(shape, self.shear_strength_value)
-
-    def parameters(self):
-        return {"shear_strength": self.shear_strength_value}
+    def evaluate(self, real_contact_area, normal_load):
+        return _full(self.shear_strength, real_contact_area, normal_load)
 
 
 @dataclass(frozen=True)
@@ -219,61 +276,72 @@ class PressureDependentShear(ShearLaw):
     intrinsic_shear_strength: float
     pressure_coefficient: float
     name = "pressure"
+    PARAMETERS = (LawParameter("intrinsic_shear_strength", "Pa", "intrinsic shear strength tau0",
+                               1e6, 0.0, 1e9),
+                  LawParameter("pressure_coefficient", "", "pressure coefficient alpha",
+                               0.1, 0.0, 10.0))
 
-    def __post_init__(self):
-        object.__setattr__(self, "intrinsic_shear_strength", float(as_si(
-            self.intrinsic_shear_strength, "intrinsic_shear_strength", "Pa",
-            min_inclusive=True)))
-        object.__setattr__(self, "pressure_coefficient", float(as_si(
-            self.pressure_coefficient, "pressure_coefficient", "", min_inclusive=True)))
-
-    def shear_strength(self, real_contact_area, normal_load):
+    def evaluate(self, real_contact_area, normal_load):
         with np.errstate(divide="ignore", invalid="ignore"):
             p = np.asarray(normal_load, dtype=float) / np.asarray(real_contact_area, dtype=float)
         return pressure_dependent_shear_strength(self.intrinsic_shear_strength,
                                                  self.pressure_coefficient, p)
 
-    def parameters(self):
-        return {"intrinsic_shear_strength": self.intrinsic_shear_strength,
-                "pressure_coefficient": self.pressure_coefficient}
-
 
 @dataclass(frozen=True)
 class ViscousFilmShear(ShearLaw):
-    """tau = eta v / t of a sheared lipid film (Paper A Eq 11)."""
+    """tau = eta v / t of a sheared lipid film (Paper A Eq 11).
+
+    Defaults: eta = 0.17 Pa s (Paper A), v = 10 mm/s (Thesis Ch 4.1.2), t = 1.5 ug/cm^2 of
+    sebum over 900 kg/m^3 = 16.7 nm (Paper A). Over data at one sliding speed the film
+    thickness fits exactly as a constant shear strength does; only it is fitted.
+    """
 
     viscosity: float = 0.17
     sliding_velocity: float = 0.01
     film_thickness: float = 1.5e-5 / 900.0
     name = "viscous"
+    PARAMETERS = (LawParameter("viscosity", "Pa*s", "lipid viscosity eta", 0.17, 0.0, np.inf,
+                               min_inclusive=False, fitted=False),
+                  LawParameter("sliding_velocity", "m/s", "sliding velocity v", 0.01, 0.0,
+                               np.inf, fitted=False),
+                  LawParameter("film_thickness", "m", "lipid film thickness t", 1e-9, 1e-13,
+                               1e-3, min_inclusive=False))
 
-    def __post_init__(self):
-        object.__setattr__(self, "viscosity", float(as_si(self.viscosity, "viscosity",
-                                                          "Pa*s")))
-        object.__setattr__(self, "sliding_velocity", float(as_si(
-            self.sliding_velocity, "sliding_velocity", "m/s", min_inclusive=True)))
-        object.__setattr__(self, "film_thickness", float(as_si(self.film_thickness,
-                                                               "film_thickness", "m")))
-
-    def shear_strength(self, real_contact_area, normal_load):
-        shape = np.broadcast_shapes(np.shape(real_contact_area), np.shape(normal_load))
+    def evaluate(self, real_contact_area, normal_load):
         tau = viscous_shear_strength(self.viscosity, self.sliding_velocity, self.film_thickness)
-        return np.full(shape, float(tau))
-
-    def parameters(self):
-        return {"viscosity": self.viscosity, "sliding_velocity": self.sliding_velocity,
-                "film_thickness": self.film_thickness}
+        return _full(tau, real_contact_area, normal_load)
 
 
-SHEAR_LAWS = {"constant": ConstantShear, "pressure": PressureDependentShear,
-              "viscous": ViscousFilmShear}
+#: The shear-strength laws by name: the one registry the chains, calibration, API and CLI use.
+SHEAR_LAWS: dict[str, type[ShearLaw]] = {
+    cls.name: cls for cls in (ConstantShear, PressureDependentShear, ViscousFilmShear)}
 
 
 def shear_law(name: str, **parameters) -> ShearLaw:
-    """Build a shear law by name (``constant``, ``pressure``, ``viscous``)."""
+    """Build a shear-strength law by name (Paper A Eq 11-12; the constant of Ch 4.2).
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`SHEAR_LAWS`: ``constant``, ``pressure`` or ``viscous``.
+    **parameters
+        The law's parameters (see its ``PARAMETERS``): floats in SI, texts with units
+        (``"1 kPa"``) or pint quantities. A parameter without a default must be given.
+    """
     try:
         cls = SHEAR_LAWS[name]
     except KeyError:
         raise InputError(f"shear_law = {name!r} is unknown: expected one of "
                          f"{', '.join(SHEAR_LAWS)}") from None
+    known = [p.name for p in cls.PARAMETERS]
+    unknown = sorted(set(parameters) - set(known))
+    if unknown:
+        raise InputError(f"shear law {name!r} takes {', '.join(known)}; unknown: "
+                         f"{', '.join(unknown)}")
+    missing = [k for k in known if k not in parameters
+               and cls.__dataclass_fields__[k].default is dataclasses.MISSING]
+    if missing:
+        raise InputError(f"shear law {name!r} needs {', '.join(missing)} (it takes "
+                         f"{', '.join(known)})")
     return cls(**parameters)

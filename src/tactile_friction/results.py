@@ -12,7 +12,15 @@ __all__ = ["ResultMixin", "quantity_field"]
 
 
 def quantity_field(unit: str, doc: str = ""):
-    """A dataclass field whose metadata states its unit (pvlib style)."""
+    """A dataclass field whose metadata states its unit (pvlib style).
+
+    Parameters
+    ----------
+    unit : str
+        Unit of the field's values (``"m"``, ``"1"`` for dimensionless).
+    doc : str
+        Short description, e.g. the equation the field comes from.
+    """
     return dataclasses.field(metadata={"unit": unit, "doc": doc})
 
 

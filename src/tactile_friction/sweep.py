@@ -20,7 +20,9 @@ import numpy as np
 
 from . import __version__
 from .bodies.condition import skin_condition
-from .bodies.finger import Fingerpad, finger_preset
+from .bodies.finger import Fingerpad
+from .bodies.finger_file import resolve_finger
+from .calibration import resolve_shear_law
 from .models.finger_on_texture import (
     DEFAULT_LOSS_FRACTION,
     DEFAULT_WORK_OF_ADHESION,
@@ -66,7 +68,7 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed):
     n = stop - start
     out = {f: np.broadcast_to(np.asarray(getattr(res, f), dtype=float), (n,)).copy()
            for f in _FIELDS}
-    out["validity_flags"] = np.broadcast_to(res.validity_flags, (n,)).astype(np.int16)
+    out["validity_flags"] = np.broadcast_to(res.validity_flags, (n,)).astype(np.int64)
     if samples:
         from .variability import VARIABLE_INPUTS, prediction_band
 
@@ -137,14 +139,10 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
     for k, v in axes.items():
         if v.ndim != 1 or v.size == 0:
             raise InputError(f"{k}: a sweep axis needs a non-empty 1-D list of values")
-    fp = finger_preset(finger) if isinstance(finger, str) else finger
-    law = shear_law
-    provenance = None
-    if "shear_strength" not in axes and "shear_strength" not in fixed and law is None:
-        from .fitting import best_calibration
-
-        best, provenance = best_calibration()
-        law = best.shear_law()
+    fp = resolve_finger(finger)
+    law, provenance = shear_law, None
+    if "shear_strength" not in axes and "shear_strength" not in fixed:
+        _, law, provenance = resolve_shear_law(None, shear_law)
     shape = tuple(v.size for v in axes.values())
     total = math.prod(shape)
     bounds = [(s, min(s + chunk_points, total)) for s in range(0, total, chunk_points)]
@@ -187,7 +185,7 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
                    {"units": "1", "description": "1 where no model assumption is violated"})
     ds.attrs.update({"title": "tactile-friction sweep of the fingerpad on a regular texture",
                      "model": "Thesis Ch 3 / Paper C: Eq 3.2-3.9",
-                     "tactile_friction_version": __version__, "finger": fp.name,
+                     "version": __version__, "finger": fp.name,
                      "fixed": repr({k: v for k, v in fixed.items()}),
                      "calibration": provenance or "given", "samples": samples,
                      "seed": "none" if seed is None else str(seed)})
@@ -195,16 +193,24 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
 
 
 def plot_sweep(ds, x: str, y: str, *, select: dict | None = None) -> bytes:
-    """PNG heatmaps of mu and its adhesion / deformation split over (x, y), invalid masked."""
-    import matplotlib
+    """PNG heatmaps of mu and its adhesion / deformation split over (x, y), invalid masked.
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The output of :func:`sweep`.
+    x, y : str
+        The two swept dimensions on the axes.
+    select : dict, optional
+        Index along every other dimension (the first by default).
+    """
+    from matplotlib.figure import Figure
 
     sel = {d: 0 for d in ds.dims if d not in (x, y)}
     sel.update(select or {})
     sub = ds.isel({k: v for k, v in sel.items() if isinstance(v, int)})
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), sharey=True)
+    fig = Figure(figsize=(14, 4.2))
+    axes = fig.subplots(1, 3, sharey=True)
     xs, ys = sub[x].values, sub[y].values
     for ax, (var, title) in zip(axes, (("friction_coefficient", "mu"),
                                        ("adhesion_friction_coefficient", "adhesion part"),
@@ -231,5 +237,4 @@ def plot_sweep(ds, x: str, y: str, *, select: dict | None = None) -> bytes:
 
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
-    plt.close(fig)
     return buf.getvalue()

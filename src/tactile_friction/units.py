@@ -8,7 +8,9 @@ range when it is unusable.
 
 NaN policy (documented in ``docs/nomenclature.md``): the pure functions of the physics modules
 let NaN through so that an array with missing entries gives NaN in those places (as pvlib
-does); the objects, the model chains and the command line reject NaN with an error.
+does); the model chains do the same for their array inputs and mark those elements invalid
+with a warning naming the parameter (:func:`tactile_friction.validity.flag_non_finite`); the
+objects, the API boundary (``predict``) and the command line reject NaN with an error.
 """
 
 from __future__ import annotations
@@ -40,7 +42,17 @@ def ureg():
 
 def format_range(minimum: float | None, maximum: float | None, unit: str,
                  min_inclusive: bool = False, max_inclusive: bool = True) -> str:
-    """Human-readable text of a valid range, e.g. ``> 0 m`` or ``0 to 1``."""
+    """Human-readable text of a valid range, e.g. ``> 0 m`` or ``0 to 1``.
+
+    Parameters
+    ----------
+    minimum, maximum : float or None
+        Bounds (None: unbounded on that side).
+    unit : str
+        Unit appended to the bounds (none for ``""`` and ``"1"``).
+    min_inclusive, max_inclusive : bool
+        Whether each bound is allowed.
+    """
     u = f" {unit}" if unit and unit != "1" else ""
     if minimum is not None and maximum is not None:
         lo = ">=" if min_inclusive else ">"
@@ -60,6 +72,21 @@ def check_array(x: Any, name: str, unit: str = "", *, minimum: float | None = 0.
 
     Used by the pure physics functions: NaN passes through when ``allow_nan`` (it yields NaN
     results); infinities and finite values outside the range raise :class:`InputError`.
+
+    Parameters
+    ----------
+    x : array_like
+        Value in SI.
+    name : str
+        Parameter name used in error messages.
+    unit : str
+        SI unit, for messages.
+    minimum, maximum : float or None
+        Valid range (exclusive minimum by default: quantities are positive).
+    min_inclusive, max_inclusive : bool
+        Whether each bound is allowed.
+    allow_nan : bool
+        Let NaN through (default) or raise.
     """
     arr = np.asarray(x, dtype=float)
     nan = np.isnan(arr)
@@ -138,6 +165,8 @@ def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
         SI unit of the result (``"m"``, ``"N"``, ``"N/m"``, ``"Pa"``, ``""`` for none).
     minimum, maximum : float or None
         Valid range in SI (exclusive minimum by default: quantities are positive).
+    min_inclusive, max_inclusive : bool
+        Whether each bound is allowed.
     allow_nan : bool
         Objects and chains reject NaN (default); pass True to let it through.
 
@@ -176,7 +205,17 @@ def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
 
 
 def lookup(table: dict, name: str, parameter: str):
-    """``table[name]``, or an :class:`InputError` naming the parameter and the valid names."""
+    """``table[name]``, or an :class:`InputError` naming the parameter and the valid names.
+
+    Parameters
+    ----------
+    table : dict
+        Presets by name.
+    name : str
+        The name to look up.
+    parameter : str
+        Parameter name used in the error message.
+    """
     try:
         return table[name]
     except KeyError:
@@ -190,6 +229,19 @@ def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
 
     Log spacing is used when ``log`` is True, or when ``log`` is None and STOP/START >= 100
     (quantities spanning decades); ``START:STOP:COUNT:lin`` or ``:log`` forces the spacing.
+
+    Parameters
+    ----------
+    text : str
+        The range, e.g. ``"0.01N:2N:20"``.
+    name : str
+        Parameter name used in error messages.
+    unit : str
+        SI unit of the result.
+    default_count : int
+        COUNT when the text gives none.
+    log : bool or None
+        Force log (True) or linear (False) spacing; None decides from the span.
     """
     parts = [p.strip() for p in text.split(":")]
     if len(parts) < 2 or len(parts) > 4:

@@ -14,7 +14,9 @@ from functools import cache
 
 import numpy as np
 
-from .bodies.finger import Fingerpad, finger_preset
+from .bodies.finger import Fingerpad
+from .bodies.finger_file import resolve_finger
+from .calibration import resolve_shear_law
 from .data import read_table
 from .models.finger_on_texture import (
     DEFAULT_LOSS_FRACTION,
@@ -23,7 +25,8 @@ from .models.finger_on_texture import (
 )
 from .units import InputError
 
-__all__ = ["Band", "VARIABLE_INPUTS", "prediction_band", "sample_inputs", "sensitivity"]
+__all__ = ["Band", "VARIABLE_INPUTS", "friction_coefficient_draws", "prediction_band",
+           "sample_inputs", "sensitivity"]
 
 
 @cache
@@ -76,15 +79,34 @@ def sample_inputs(n: int, *, seed=None, parameters=VARIABLE_INPUTS,
     if unknown:
         raise InputError(f"unknown variable inputs: {', '.join(sorted(unknown))} (expected "
                          f"{', '.join(VARIABLE_INPUTS)})")
-    fp = finger_preset(finger) if isinstance(finger, str) else finger
+    fp = resolve_finger(finger)
     rng = np.random.default_rng(seed)
     return _transform({p: rng.random(n) for p in parameters}, fp)
 
 
-def _evaluate(samples: dict, tip_radius, spacing, normal_load, shear_law, shear_strength,
-              finger: Fingerpad, work_of_adhesion, loss_fraction):
-    """mu for every draw (axis 0) and point (the broadcast shape of the texture inputs).
+def friction_coefficient_draws(samples: dict, tip_radius, spacing, normal_load, *, shear_law,
+                               shear_strength, finger: Fingerpad, work_of_adhesion,
+                               loss_fraction):
+    """mu (Eq 3.2-3.9) for every draw (axis 0) and point (the broadcast shape of the texture
+    inputs).
 
+    Parameters
+    ----------
+    samples : dict
+        Draws by parameter name, as returned by :func:`sample_inputs`.
+    tip_radius, spacing, normal_load : array_like
+        The texture and load [m, m, N], broadcast together.
+    shear_law : ShearLaw or None
+        The shear-strength law (or None with ``shear_strength``).
+    shear_strength : array_like or None
+        A constant shear strength [Pa] (or None with ``shear_law``).
+    finger : Fingerpad
+        The nominal fingerpad; drawn geometry replaces its fields.
+    work_of_adhesion, loss_fraction : array_like
+        Nominal W12 [N/m] and beta [-], used where they are not drawn.
+
+    Notes
+    -----
     Work of adhesion and loss fraction enter the chain as arrays, so draws of only those are
     one vectorised call over (draws, points). The chain takes one fingerpad, so draws of the
     finger geometry make one vectorised call per draw (a loop over draws, not over points).
@@ -131,12 +153,6 @@ class Band:
     parameters: tuple[str, ...]
 
 
-def _default_law(shear_strength, shear_law):
-    if shear_strength is None and shear_law is None:
-        from .fitting import best_calibration
-
-        return best_calibration()[0].shear_law()
-    return shear_law
 
 
 def prediction_band(tip_radius, spacing, normal_load, *, samples: int = 1000, seed=None,
@@ -164,11 +180,13 @@ def prediction_band(tip_radius, spacing, normal_load, *, samples: int = 1000, se
     finger : Fingerpad or str
         Nominal finger.
     """
-    fp = finger_preset(finger) if isinstance(finger, str) else finger
-    law = _default_law(shear_strength, shear_law)
+    fp = resolve_finger(finger)
+    tau, law, _ = resolve_shear_law(shear_strength, shear_law)
     draws = sample_inputs(samples, seed=seed, parameters=parameters, finger=fp)
-    mu = _evaluate(draws, tip_radius, spacing, normal_load, law, shear_strength, fp,
-                   work_of_adhesion, loss_fraction)
+    mu = friction_coefficient_draws(draws, tip_radius, spacing, normal_load, shear_law=law,
+                                    shear_strength=tau, finger=fp,
+                                    work_of_adhesion=work_of_adhesion,
+                                    loss_fraction=loss_fraction)
     p05, p50, p95 = np.nanpercentile(mu, [5, 50, 95], axis=0)
     return Band(p50, p05, p95, samples, seed, tuple(parameters))
 
@@ -176,7 +194,7 @@ def prediction_band(tip_radius, spacing, normal_load, *, samples: int = 1000, se
 def sensitivity(tip_radius, spacing, normal_load, *, base_samples: int = 256, seed=0,
                 parameters=VARIABLE_INPUTS, shear_strength=None, shear_law=None,
                 work_of_adhesion=DEFAULT_WORK_OF_ADHESION,
-                    loss_fraction=DEFAULT_LOSS_FRACTION,
+                loss_fraction=DEFAULT_LOSS_FRACTION,
                 finger: Fingerpad | str = "thesis-index") -> list[dict]:
     """Sobol indices of mu at one texture and load (SALib), ranked by total effect.
 
@@ -200,14 +218,16 @@ def sensitivity(tip_radius, spacing, normal_load, *, base_samples: int = 256, se
     from SALib.analyze import sobol as sobol_analyze
     from SALib.sample import sobol as sobol_sample
 
-    fp = finger_preset(finger) if isinstance(finger, str) else finger
-    law = _default_law(shear_strength, shear_law)
+    fp = resolve_finger(finger)
+    tau, law, _ = resolve_shear_law(shear_strength, shear_law)
     names = list(parameters)
     problem = {"num_vars": len(names), "names": names, "bounds": [[0.0, 1.0]] * len(names)}
     u = sobol_sample.sample(problem, base_samples, calc_second_order=False, seed=seed)
     draws = _transform({n: u[:, i] for i, n in enumerate(names)}, fp)
-    y = _evaluate(draws, float(tip_radius), float(spacing), float(normal_load), law,
-                  shear_strength, fp, work_of_adhesion, loss_fraction).ravel()
+    y = friction_coefficient_draws(draws, float(tip_radius), float(spacing), float(normal_load),
+                                   shear_law=law, shear_strength=tau, finger=fp,
+                                   work_of_adhesion=work_of_adhesion,
+                                   loss_fraction=loss_fraction).ravel()
     res = sobol_analyze.analyze(problem, y, calc_second_order=False, seed=seed)
     out = [{"parameter": n, "S1": float(res["S1"][i]), "S1_conf": float(res["S1_conf"][i]),
             "ST": float(res["ST"][i]), "ST_conf": float(res["ST_conf"][i]),

@@ -43,7 +43,14 @@ _ALIASES = {"dry": "normal", "untreated": "normal", "wet": "hydrated", "damp": "
 
 
 def skin_condition(name: str) -> SkinCondition:
-    """A skin condition by name (``cleaned``, ``normal``, ``hydrated``; aliases dry, wet, damp)."""
+    """A skin condition by name, with W12 = 0 / 20 / 100 mN/m (Thesis Ch 2.3, Paper C Table 3).
+
+    Parameters
+    ----------
+    name : str
+        ``cleaned``, ``normal`` or ``hydrated``; aliases ``dry``, ``untreated`` (normal),
+        ``wet``, ``damp`` (hydrated).
+    """
     key = _ALIASES.get(name, name)
     try:
         return SKIN_CONDITIONS[key]

@@ -138,5 +138,11 @@ FINGER_PRESETS: dict[str, Fingerpad] = {
 
 
 def finger_preset(name: str) -> Fingerpad:
-    """A bundled fingerpad by name (``thesis-index``)."""
+    """A bundled fingerpad by name (``thesis-index``: Paper C Table 3, Thesis Ch 3.2.1).
+
+    Parameters
+    ----------
+    name : str
+        Preset name, a key of :data:`FINGER_PRESETS`.
+    """
     return lookup(FINGER_PRESETS, name, "finger")

@@ -63,5 +63,11 @@ TEXTURE_PRESETS: dict[str, Texture] = {
 
 
 def texture_preset(name: str) -> Texture:
-    """A bundled texture by name (``R5-L50``, ``m3``, ``TPU2`` ...)."""
+    """A bundled texture by name (Thesis Table 4.1 / Paper C Table 2; Paper D Table 1).
+
+    Parameters
+    ----------
+    name : str
+        Preset name, a key of :data:`TEXTURE_PRESETS` (``R5-L50``, ``m3``, ``TPU2`` ...).
+    """
     return lookup(TEXTURE_PRESETS, name, "texture")

@@ -17,5 +17,11 @@ def _read(name: str) -> tuple[dict[str, str], ...]:
 
 
 def read_table(name: str) -> list[dict[str, str]]:
-    """Rows of the bundled table ``name`` (without ``.csv``) as dictionaries of text."""
+    """Rows of the bundled table ``name`` (without ``.csv``) as dictionaries of text.
+
+    Parameters
+    ----------
+    name : str
+        Table name, e.g. ``textures`` for ``data/textures.csv``.
+    """
     return [dict(row) for row in _read(name)]

@@ -8,23 +8,19 @@ r"""Finger measurements -> fingerpad parameters (Thesis Ch 3.2.1, Paper C Sec 4,
 * Replica: ridge and furrow widths give the ridge density :math:`\eta = 1/(\bar w_r + \bar w_f)`
   and the ridge half-width :math:`a_1 = \bar w_r/2` (Ch 3.2.1: 300-400 um ridges, 210-280 um
   furrows -> 1.68/mm and 175 um).
-* A finger file (TOML) stores the result for ``tactile predict --finger FILE``.
+* A finger file (TOML, :mod:`tactile_friction.bodies.finger_file`) stores the result for
+  ``tactile predict --finger FILE``.
 """
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
-from ..bodies.finger import Fingerpad, finger_preset
-from ..fileio import write_atomic
-from ..units import InputError, as_si, check_array
+from ..units import InputError, check_array
 
-__all__ = ["InkpadFit", "RidgeGeometry", "fit_inkpad", "read_finger_file", "ridge_geometry",
-           "write_finger_file"]
+__all__ = ["InkpadFit", "RidgeGeometry", "fit_inkpad", "ridge_geometry"]
 
 
 @dataclass(frozen=True)
@@ -114,71 +110,3 @@ def ridge_geometry(ridge_widths, furrow_widths) -> RidgeGeometry:
     eta = 1.0 / period
     return RidgeGeometry(float(eta), float(se_period / period**2), float(wr.mean() / 2),
                          sem(wr) / 2, float(wr.mean() / period))
-
-
-_FIELDS = {"radius": "m", "area_exponent": "", "modulus_at_1N": "Pa", "ridge_density": "1/m",
-           "ridge_half_width": "m", "micro_coefficient": "", "micro_exponent": ""}
-
-
-def write_finger_file(path, finger: Fingerpad, *, uncertainties: dict | None = None,
-                      provenance: str = "") -> Path:
-    """Write a finger file (TOML, SI values with their units as comments), whole or not at all.
-
-    Parameters
-    ----------
-    path : str or Path
-        Destination ``.toml`` file.
-    finger : Fingerpad
-        The finger to store.
-    uncertainties : dict, optional
-        Standard errors by field name, stored in a ``[standard_error]`` table.
-    provenance : str
-        How the values were obtained.
-    """
-    lines = ["# tactile-friction finger file (SI units). Use: tactile predict --finger FILE",
-             f'name = "{finger.name}"', f"source = {_toml_str(finger.source)}"]
-    if provenance:
-        lines.append(f"provenance = {_toml_str(provenance)}")
-    for key, unit in _FIELDS.items():
-        comment = f"  # {unit}" if unit else ""
-        lines.append(f"{key} = {float(getattr(finger, key))!r}{comment}")
-    if uncertainties:
-        lines.append("\n[standard_error]")
-        lines += [f"{k} = {float(v)!r}" for k, v in uncertainties.items()]
-    return write_atomic(path, "\n".join(lines) + "\n")
-
-
-def _toml_str(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
-def read_finger_file(path) -> Fingerpad:
-    """Read a finger file; values are SI numbers or texts with units (``"11 mm"``).
-
-    Parameters
-    ----------
-    path : str or Path
-        A ``.toml`` file as written by :func:`write_finger_file` (missing fields fall back to
-        the thesis index finger).
-    """
-    p = Path(path)
-    try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError(f"finger = {str(p)!r}: no such file") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"finger = {str(p)!r} is not valid TOML: {exc}") from None
-    base = finger_preset("thesis-index")
-    values = {}
-    for key, unit in _FIELDS.items():
-        if key in data:
-            values[key] = as_si(data[key], f"{p.name}: {key}", unit,
-                                minimum=-3.0 if key == "micro_exponent" else 0.0)
-        else:
-            values[key] = getattr(base, key)
-    unknown = set(data) - set(_FIELDS) - {"name", "source", "provenance", "standard_error"}
-    if unknown:
-        raise InputError(f"finger file {str(p)!r} has unknown keys: {', '.join(sorted(unknown))} "
-                         f"(expected {', '.join(_FIELDS)})")
-    return Fingerpad(**values, name=str(data.get("name", p.stem)),
-                     source=str(data.get("source", f"finger file {p.name}")))

@@ -25,7 +25,7 @@ import numpy as np
 from ..units import InputError, ureg
 
 __all__ = ["ATI_GAMMA_SI_65_5", "MeasurementFileError", "ReaderOptions", "Recording",
-           "read_columns", "read_recording", "write_recording"]
+           "parse_header_cell", "read_columns", "read_recording", "write_recording"]
 
 #: Sensing ranges of the ATI Gamma SI-65-5 calibration [N] (Fx, Fy, Fz): its resolution,
 #: 1/80 N tangential and 1/40 N normal, is the 12.5 mN / 25 mN the thesis reports (Ch 4.1.2).
@@ -109,6 +109,7 @@ class Recording:
         return float(self.time[-1] - self.time[0]) if self.time.size else 0.0
 
 
+_COUNT = {2: "two", 3: "three"}
 _EXAMPLE_UNIT = {"N": "mN", "s": "ms", "m": "mm", "m^2": "mm^2"}
 
 
@@ -129,9 +130,26 @@ def _detect_delimiter(header: str) -> str | None:
     return None  # whitespace
 
 
+def parse_header_cell(cell: str) -> tuple[str, str]:
+    """Split a header cell ``"name [unit]"`` (or ``"name (unit)"``) into name and unit text.
+
+    Parameters
+    ----------
+    cell : str
+        One cell of a header row; the unit part may be absent (then ``""``).
+    """
+    m = _HEADER.match(cell)
+    if not m:
+        return cell.strip(), ""
+    return m.group("name").strip(), (m.group("unit") or "").strip()
+
+
 def read_columns(path, columns: dict[str, tuple[str, str]], *, delimiter: str | None = None,
-                 units: dict | None = None, optional: tuple[str, ...] = ()):
-    """Read named numeric columns of a delimited file with units in its header.
+                 units: dict | None = None, optional: tuple[str, ...] = (),
+                 text: tuple[str, ...] = (), allow_empty: tuple[str, ...] = (),
+                 min_rows: int = 2):
+    """Read named columns of a delimited file with units in its header: the one reader that
+    recordings, fitting data, inkpad prints, replica widths and indentation curves use.
 
     Parameters
     ----------
@@ -139,13 +157,21 @@ def read_columns(path, columns: dict[str, tuple[str, str]], *, delimiter: str | 
         The file (opened read-only).
     columns : dict
         key -> (header name, SI unit) of each column wanted, e.g.
-        ``{"load": ("load", "N"), "area": ("area", "m^2")}``.
+        ``{"load": ("load", "N"), "area": ("area", "m^2")}``; the unit of a text column is
+        ignored.
     delimiter : str or None
         Column separator; detected from the header when None.
     units : dict, optional
         Units for columns whose header has none, by key.
     optional : tuple of str
         Keys that may be absent (returned as None).
+    text : tuple of str
+        Keys of text columns (a texture name, a skin state): returned as arrays of stripped
+        strings, empty cells as ``""``.
+    allow_empty : tuple of str
+        Numeric keys whose empty cells are read as NaN instead of refused.
+    min_rows : int
+        Fewest data rows accepted (2 by default: a curve or a signal).
 
     Returns
     -------
@@ -159,14 +185,14 @@ def read_columns(path, columns: dict[str, tuple[str, str]], *, delimiter: str | 
     path = Path(path)
     units = units or {}
     try:
-        text = path.read_text(encoding="utf-8-sig")
+        raw = path.read_text(encoding="utf-8-sig")
     except FileNotFoundError:
         raise MeasurementFileError(path, None, "no such file") from None
     except IsADirectoryError:
         raise MeasurementFileError(path, None, "is a directory, not a file") from None
     except UnicodeDecodeError:
         raise MeasurementFileError(path, None, "not a text file (UTF-8 expected)") from None
-    lines = text.splitlines()
+    lines = raw.splitlines()
     content = [i for i, line in enumerate(lines)
                if line.strip() and not line.lstrip().startswith("#")]
     if not content:
@@ -174,13 +200,8 @@ def read_columns(path, columns: dict[str, tuple[str, str]], *, delimiter: str | 
     header_index = content[0]
     header_line = header_index + 1
     delim = delimiter if delimiter is not None else _detect_delimiter(lines[header_index])
-    names = [c.strip() for c in (lines[header_index].split(delim) if delim else
-                                 lines[header_index].split())]
-    parsed = []
-    for cell in names:
-        m = _HEADER.match(cell)
-        parsed.append((m.group("name").strip(), (m.group("unit") or "").strip()) if m else
-                      (cell, ""))
+    cells = lines[header_index].split(delim) if delim else lines[header_index].split()
+    parsed = [parse_header_cell(c) for c in cells]
     lookup = {name.lower(): (i, unit) for i, (name, unit) in enumerate(parsed)}
     where, scales = {}, {}
     for key, (name, target) in columns.items():
@@ -190,37 +211,46 @@ def read_columns(path, columns: dict[str, tuple[str, str]], *, delimiter: str | 
             raise MeasurementFileError(path, header_line, f"missing column {name!r} (the header "
                                        f"has {', '.join(n for n, _ in parsed)})")
         idx, unit = lookup[name.lower()]
+        where[key] = idx
+        if key in text:
+            continue
         unit = unit or units.get(key, "")
         if not unit and target not in ("", "1"):
             raise MeasurementFileError(path, header_line, f"column {name!r} has no unit: write "
                                        f"it in brackets, e.g. '{name} [{target}]', or give its "
                                        f"unit as an option")
-        where[key] = idx
         if target in ("", "1"):
             scales[key] = 1.0       # arbitrary units (Corneometer AU): any label accepted
         else:
             scales[key] = _scale(unit, target, path, header_line, name) if unit else 1.0
     data_index = np.array(content[1:], dtype=np.int64)
-    if data_index.size < 2:
-        raise MeasurementFileError(path, header_line + 1, "fewer than two data rows")
+    if data_index.size < max(min_rows, 1):
+        raise MeasurementFileError(path, header_line + 1, "no data rows" if not data_index.size
+                                   else f"fewer than {_COUNT.get(min_rows, min_rows)} data rows")
     body = "\n".join(lines[i] for i in data_index)
+    text_cols = {where[k] for k in text if k in where}
     usecols = sorted(set(where.values()))
     try:
         frame = pd.read_csv(_io.StringIO(body), sep=delim if delim else r"\s+", header=None,
-                            usecols=usecols, dtype=float, engine="c" if delim else "python",
+                            usecols=usecols, engine="c" if delim else "python",
+                            dtype={c: (str if c in text_cols else float) for c in usecols},
                             skip_blank_lines=False, na_filter=True)
-        values = frame.to_numpy(dtype=float)
     except (ValueError, pd.errors.ParserError):
-        values = None
-    if values is None or values.shape[0] != data_index.size:
-        _locate_bad_cell(path, lines, data_index, delim, where, parsed)
-    bad = np.isnan(values)
-    if bad.any():
-        row, col = np.argwhere(bad)[0]
-        raise MeasurementFileError(path, int(data_index[row]) + 1, "empty or non-numeric cell "
-                                   f"in column {parsed[usecols[col]][0]!r}")
-    order = {col: k for k, col in enumerate(usecols)}
-    out = {key: values[:, order[idx]] * scales[key] for key, idx in where.items()}
+        frame = None
+    if frame is None or frame.shape[0] != data_index.size:
+        _locate_bad_cell(path, lines, data_index, delim, where, parsed, text_cols)
+    out = {}
+    for key, idx in where.items():
+        column = frame[idx]
+        if idx in text_cols:
+            out[key] = column.fillna("").str.strip().to_numpy(dtype=str)
+            continue
+        values = column.to_numpy(dtype=float)
+        bad = np.flatnonzero(np.isnan(values))
+        if bad.size and key not in allow_empty:
+            raise MeasurementFileError(path, int(data_index[bad[0]]) + 1, "empty or non-numeric "
+                                       f"cell in column {parsed[idx][0]!r}")
+        out[key] = values * scales[key]
     for key in optional:
         out.setdefault(key, None)
     return out, data_index + 1
@@ -285,7 +315,7 @@ def read_recording(path, options: ReaderOptions | None = None) -> Recording:
                      tuple(warnings), get.get("hydration"))
 
 
-def _locate_bad_cell(path, lines, data_index, delim, columns, parsed):
+def _locate_bad_cell(path, lines, data_index, delim, columns, parsed, text_cols=frozenset()):
     """Slow path: find the first row that does not parse, and say why."""
     width = len(parsed)
     for i in data_index:
@@ -294,7 +324,11 @@ def _locate_bad_cell(path, lines, data_index, delim, columns, parsed):
             raise MeasurementFileError(path, int(i) + 1, f"{len(cells)} cells where the header "
                                        f"has {width}")
         for idx in columns.values():
+            if idx in text_cols:
+                continue
             cell = cells[idx].strip()
+            if not cell:
+                continue        # an empty cell is judged by the caller (allow_empty)
             try:
                 v = float(cell)
             except ValueError:

@@ -13,15 +13,27 @@ __all__ = ["plot_recording"]
 
 
 def plot_recording(rec: Recording, analysis: RecordingAnalysis, min_normal_load: float) -> bytes:
-    """PNG of mu(t) and Fz(t): steady windows shaded, slips marked, stroke means drawn."""
-    import matplotlib
+    """PNG of mu(t) and Fz(t): steady windows shaded, slips marked, stroke means drawn.
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    Parameters
+    ----------
+    rec : Recording
+        The force recording (time, Fx, Fy, Fz).
+    analysis : RecordingAnalysis
+        Its strokes, steady windows and stick-slip events.
+    min_normal_load : float
+        Fz [N] below which mu is not drawn (as in the analysis).
+
+    Returns
+    -------
+    bytes
+        The PNG image.
+    """
+    from matplotlib.figure import Figure
 
     _, mu = friction_signal(rec.fx, rec.fy, rec.fz, min_normal_load)
-    fig, (ax, az) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True,
-                                 gridspec_kw={"height_ratios": [3, 1]})
+    fig = Figure(figsize=(10, 5.5))
+    ax, az = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": [3, 1]})
     ax.plot(rec.time, mu, color="0.3", lw=0.8, label="mu = sqrt(Fx^2 + Fy^2) / Fz")
     for s in analysis.strokes:
         color = "C3" if s.stick_slip else ("C0" if s.direction != "away" else "C2")
@@ -46,5 +58,4 @@ def plot_recording(rec: Recording, analysis: RecordingAnalysis, min_normal_load:
     az.set_xlabel("time [s]")
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
-    plt.close(fig)
     return buf.getvalue()

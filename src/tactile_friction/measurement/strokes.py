@@ -36,7 +36,7 @@ Per recording: mean over strokes and population SD (Paper E Eq 3).
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
@@ -45,7 +45,7 @@ from .io import Recording
 from .stats import population_sd
 
 __all__ = ["AnalysisOptions", "RecordingAnalysis", "StrokeResult", "analyze_recording",
-           "friction_signal"]
+           "friction_signal", "strokes_in_direction"]
 
 TANGENTIAL_RESOLUTION = 0.0125   # N, ATI Gamma (Ch 4.1.2)
 
@@ -131,6 +131,30 @@ def _none(v):
     return None if v is None or not np.isfinite(v) else float(v)
 
 
+def strokes_in_direction(analysis: RecordingAnalysis, direction: str) -> RecordingAnalysis:
+    """The analysis restricted to strokes of one direction (Paper E uses 'towards' only), with
+    the per-recording mean and population SD (Paper E Eq 3) recomputed over them.
+
+    Parameters
+    ----------
+    analysis : RecordingAnalysis
+        The output of :func:`analyze_recording`.
+    direction : {"all", "towards", "away", "unknown"}
+        The strokes to keep; ``all`` returns ``analysis`` unchanged.
+    """
+    if direction == "all":
+        return analysis
+    if direction not in ("towards", "away", "unknown"):
+        raise InputError(f"direction = {direction!r} is unknown: expected all, towards, away or "
+                         "unknown")
+    kept = tuple(s for s in analysis.strokes if s.direction == direction)
+    mus = np.array([s.friction_coefficient for s in kept])
+    return replace(analysis, strokes=kept,
+                   friction_coefficient=float(mus.mean()) if mus.size else float("nan"),
+                   friction_coefficient_sd=population_sd(mus),
+                   warnings=analysis.warnings + (f"only '{direction}' strokes kept",))
+
+
 def friction_signal(fx, fy, fz, min_normal_load: float = 0.1):
     r"""Friction force and coefficient per sample, Eq 4.1 and 2.1 (Paper E Eq 1-2).
 
@@ -167,7 +191,16 @@ def _runs(mask):
 
 
 def analyze_recording(rec: Recording, options: AnalysisOptions | None = None) -> RecordingAnalysis:
-    """Segment a recording into strokes and measure each (see the module docstring)."""
+    """Segment a recording into strokes and measure each (see the module docstring; Eq 4.1,
+    2.1 and Paper E Eq 1-3).
+
+    Parameters
+    ----------
+    rec : Recording
+        The recording, as read by :func:`tactile_friction.measurement.io.read_recording`.
+    options : AnalysisOptions, optional
+        Thresholds of the segmentation and the stick-slip detection; the defaults otherwise.
+    """
     opt = options or AnalysisOptions()
     t, fx, fy, fz = rec.time, rec.fx, rec.fy, rec.fz
     dt = rec.sample_interval

@@ -16,7 +16,7 @@ from ..contact.jkr import apparent_load, pull_off_force
 from ..data import read_table
 from ..results import ResultMixin, quantity_field
 from ..units import check_array
-from ..validity import LIMITS, flag
+from ..validity import LIMITS, flag, flag_non_finite
 
 __all__ = ["BALL_ON_DISK", "BallTextureResult", "ball_contact_ratio_closed_form",
            "ball_on_texture", "ball_relative_indentation_closed_form"]
@@ -28,7 +28,21 @@ BALL_ON_DISK = {row["parameter"]: float(row["value"]) for row in read_table("bal
 
 def ball_contact_ratio_closed_form(tip_radius, spacing, apparent_load_total,
                                    apparent_contact_area, reduced_modulus):
-    r"""Paper C Eq 15: :math:`A_{real}/A_0 = \pi(3/(4E^*))^{2/3}(R/\lambda)^{2/3}(F_{app}/A_0)^{2/3}`."""
+    r"""Paper C Eq 15: :math:`A_{real}/A_0 = \pi(3/(4E^*))^{2/3}(R/\lambda)^{2/3}(F_{app}/A_0)^{2/3}`.
+
+    Parameters
+    ----------
+    tip_radius : array_like
+        Asperity tip radius R [m], > 0.
+    spacing : array_like
+        Asperity spacing lambda [m], > 0.
+    apparent_load_total : array_like
+        Total apparent load F_app = N F_app,i [N], >= 0.
+    apparent_contact_area : array_like
+        Apparent contact area A0 of the ball [m^2], > 0.
+    reduced_modulus : array_like
+        E* of the ball on the texture [Pa], > 0.
+    """
     r = check_array(tip_radius, "tip_radius", "m")
     lam = check_array(spacing, "spacing", "m")
     e = check_array(reduced_modulus, "reduced_modulus", "Pa")
@@ -42,6 +56,19 @@ def ball_relative_indentation_closed_form(tip_radius, spacing, apparent_load_tot
 
     Follows from Eq 7, 8 and 12 with :math:`F_{app,i} = F_{app}\lambda^2/A_0`; Eq 15 is
     :math:`N\pi a_i^2/A_0`. Both are checked against the step-by-step chain in the tests.
+
+    Parameters
+    ----------
+    tip_radius : array_like
+        Asperity tip radius R [m], > 0.
+    spacing : array_like
+        Asperity spacing lambda [m], > 0.
+    apparent_load_total : array_like
+        Total apparent load F_app = N F_app,i [N], >= 0.
+    apparent_contact_area : array_like
+        Apparent contact area A0 of the ball [m^2], > 0.
+    reduced_modulus : array_like
+        E* of the ball on the texture [Pa], > 0.
     """
     r = check_array(tip_radius, "tip_radius", "m")
     lam = check_array(spacing, "spacing", "m")
@@ -75,6 +102,10 @@ def ball_on_texture(tip_radius, spacing, normal_load=None, *, ball_radius=None,
                     work_of_adhesion=None, shear_strength=0.0, loss_fraction=0.0,
                     reduced_modulus_value=None) -> BallTextureResult:
     """PP ball on a texture, Paper C Eq 7-16 (defaults: Table 1).
+
+    Inputs broadcast together. A NaN element of an input gives NaN results in that element
+    only, marked invalid with the warning ``"<parameter> is not finite"``
+    (:func:`tactile_friction.validity.flag_non_finite`); the other elements are unaffected.
 
     Parameters
     ----------
@@ -120,19 +151,26 @@ def ball_on_texture(tip_radius, spacing, normal_load=None, *, ball_radius=None,
                        min_inclusive=True)
     mu_adh = tau * real / f
     mu_def = 0.1875 * beta * rel
-    flags = flag("contact_ratio", ratio >= LIMITS["contact_ratio"].value)
+    flags = flag_non_finite(tip_radius=r, spacing=lam, normal_load=f,
+                            work_of_adhesion=work_of_adhesion, ball_radius=ball_radius,
+                            reduced_modulus_value=e, shear_strength=tau, loss_fraction=beta)
+    flags |= flag("contact_ratio", ratio >= LIMITS["contact_ratio"].value)
     flags |= flag("relative_indentation", rel >= LIMITS["relative_indentation"].value)
     flags |= flag("hertz_accuracy", delta_i / r > LIMITS["hertz_accuracy"].value)
     flags |= flag("spacing_below_tip_radius", lam <= r)
-    shape = ratio.shape
+    shape = np.shape(flags)         # the broadcast shape of every input
+
+    def full(x):
+        return x if np.shape(x) == shape else np.broadcast_to(x, shape)
+
     return BallTextureResult(
-        reduced_modulus=np.broadcast_to(e, shape), apparent_contact_area=np.broadcast_to(
-            area0, shape), asperities_in_contact=np.broadcast_to(n, shape),
-        asperity_load=np.broadcast_to(f_i, shape), asperity_contact_radius=a_i,
-        asperity_indentation=delta_i, real_contact_area=real, contact_ratio=ratio,
-        relative_indentation=rel, apparent_load=n * f_app_i,
-        adhesion_friction_coefficient=mu_adh, deformation_friction_coefficient=mu_def,
-        friction_coefficient=mu_adh + mu_def, validity_flags=flags,
+        reduced_modulus=full(e), apparent_contact_area=full(area0),
+        asperities_in_contact=full(n), asperity_load=full(f_i),
+        asperity_contact_radius=full(a_i), asperity_indentation=full(delta_i),
+        real_contact_area=full(real), contact_ratio=full(ratio),
+        relative_indentation=full(rel), apparent_load=full(n * f_app_i),
+        adhesion_friction_coefficient=full(mu_adh), deformation_friction_coefficient=full(mu_def),
+        friction_coefficient=full(mu_adh + mu_def), validity_flags=flags,
         inputs={"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
                 "ball_radius": ball_radius, "work_of_adhesion": work_of_adhesion,
                 "shear_strength": shear_strength, "loss_fraction": loss_fraction})

@@ -13,7 +13,7 @@ The chain, level by level (all vectorised; inputs broadcast together):
    :math:`a_i/R` (Eq 3.8, Paper C Eq 25), indentation :math:`\delta_i` (Paper C Eq 13);
 6. friction :math:`F_\mu = \tau A_{real} + \tfrac{3}{16}\beta (a_i/R) F` (Eq 3.9).
 
-Reading of :math:`F_{app}` (MODEL_NOTES): in Eq 3.7-3.8 :math:`F_{app}` is the total apparent
+Reading of :math:`F_{app}` (docs/errata.md): in Eq 3.7-3.8 :math:`F_{app}` is the total apparent
 load :math:`N F_{app,i}`. Eq 3.9 multiplies the relative indentation by the applied load F; the
 option ``deformation_load="apparent"`` multiplies by the total apparent load instead
 (closer to Paper C's quoted deformation-friction range). Default: as printed.
@@ -25,12 +25,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..bodies.finger import Fingerpad, finger_preset
+from ..bodies.finger import Fingerpad
+from ..bodies.finger_file import resolve_finger
 from ..contact.jkr import apparent_load, pull_off_force
 from ..friction import ShearLaw
 from ..results import ResultMixin, quantity_field
 from ..units import InputError, check_array
-from ..validity import LIMITS, flag
+from ..validity import LIMITS, flag, flag_non_finite
 
 __all__ = ["DEFAULT_LOSS_FRACTION", "DEFAULT_WORK_OF_ADHESION", "FingerTextureResult",
            "contact_ratio_closed_form", "finger_on_texture", "relative_indentation_closed_form"]
@@ -85,7 +86,20 @@ def relative_indentation_closed_form(tip_radius, spacing, apparent_load_total,
         \left(\frac{3}{4C_i}\right)^{\frac{1}{3+\gamma}} R^{\frac{-(2+\gamma)}{3+\gamma}}
         \lambda^{\frac{2}{3+\gamma}}\left(\frac{F_{app}}{A_0}\right)^{\frac{1}{3+\gamma}}
 
-    Parameters as for :func:`contact_ratio_closed_form`.
+    Parameters
+    ----------
+    tip_radius : array_like
+        R [m], > 0.
+    spacing : array_like
+        lambda [m], > 0.
+    apparent_load_total : array_like
+        Total apparent load F_app = N F_app,i [N], >= 0.
+    apparent_contact_area : array_like
+        A0 [m^2], > 0.
+    ridge_half_width, ridge_density : array_like
+        a1 [m] and eta [1/m].
+    micro_coefficient, micro_exponent : array_like
+        C_i [Pa m^-gamma] and gamma [-] of the stratum-corneum power law.
     """
     r = check_array(tip_radius, "tip_radius", "m")
     lam = check_array(spacing, "spacing", "m")
@@ -134,6 +148,10 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
                       saddle_height=np.nan) -> FingerTextureResult:
     r"""Coefficient of friction of a fingerpad on a regular texture (Eq 3.2-3.9, Paper C).
 
+    Inputs broadcast together. A NaN element of an input gives NaN results in that element
+    only, marked invalid with the warning ``"<parameter> is not finite"``
+    (:func:`tactile_friction.validity.flag_non_finite`); the other elements are unaffected.
+
     Parameters
     ----------
     tip_radius : array_like
@@ -162,7 +180,7 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     -------
     FingerTextureResult
     """
-    fp = finger_preset(finger) if isinstance(finger, str) else finger
+    fp = resolve_finger(finger)
     r = check_array(tip_radius, "tip_radius", "m")
     lam = check_array(spacing, "spacing", "m")
     f = check_array(normal_load, "normal_load", "N")
@@ -194,19 +212,22 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         tau = check_array(shear_strength, "shear_strength", "Pa", min_inclusive=True)
         tau = np.broadcast_to(tau, np.broadcast_shapes(np.shape(tau), real_area.shape))
     else:
-        tau = law.shear_strength(real_area, f)
+        tau = law.evaluate(real_area, f)
     f_adh_fr = tau * real_area                                                   # Eq 2.3
     f_def = 0.1875 * beta * rel * (f if deformation_load == "applied" else f_app)  # Eq 2.4
     f_mu = f_adh_fr + f_def                                                      # Eq 3.9
 
-    flags = flag("contact_ratio", ratio >= LIMITS["contact_ratio"].value)
+    given = {} if law is not None else {"shear_strength": tau}   # a law's tau follows F
+    flags = flag_non_finite(tip_radius=r, spacing=lam, normal_load=f, work_of_adhesion=w,
+                            loss_fraction=beta, **given)
+    flags |= flag("contact_ratio", ratio >= LIMITS["contact_ratio"].value)
     flags |= flag("relative_indentation", rel >= LIMITS["relative_indentation"].value)
     flags |= flag("hertz_accuracy", delta_i / r > LIMITS["hertz_accuracy"].value)
     flags |= flag("spacing_below_tip_radius", lam <= r)
     flags |= flag("spacing_above_ridge_width", lam >= 2.0 * fp.ridge_half_width)
     depth = np.asarray(asperity_height, dtype=float) - np.asarray(saddle_height, dtype=float)
     with np.errstate(invalid="ignore"):
-        flags |= flag("saddle_contact", delta_i >= depth)
+        flags = flags | flag("saddle_contact", delta_i >= depth)   # depth may be an array
 
     inputs = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
               "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
@@ -216,23 +237,28 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         inputs["shear_strength"] = shear_strength
     else:
         inputs.update(law.parameters())
+    shape = np.shape(flags)         # the broadcast shape of every input
+
+    def full(x):
+        return x if np.shape(x) == shape else np.broadcast_to(x, shape)
+
     return FingerTextureResult(
-        friction_coefficient=f_mu / f,
-        adhesion_friction_coefficient=f_adh_fr / f,
-        deformation_friction_coefficient=f_def / f,
-        friction_force=f_mu,
-        apparent_contact_area=np.broadcast_to(a0_area, ratio.shape),
-        ridge_contact_area=np.broadcast_to(a1_area, ratio.shape),
-        real_contact_area=real_area,
-        contact_ratio=ratio,
-        relative_indentation=rel,
-        asperity_contact_radius=a_i,
-        asperity_indentation=delta_i,
-        asperity_modulus=fp.micro_coefficient * a_i**gamma,
-        asperities_in_contact=np.broadcast_to(n, ratio.shape),
-        adhesion_force=np.broadcast_to(n * f_adh_i, ratio.shape),
-        apparent_load=f_app,
-        shear_strength=np.broadcast_to(tau, ratio.shape),
+        friction_coefficient=full(f_mu / f),
+        adhesion_friction_coefficient=full(f_adh_fr / f),
+        deformation_friction_coefficient=full(f_def / f),
+        friction_force=full(f_mu),
+        apparent_contact_area=full(a0_area),
+        ridge_contact_area=full(a1_area),
+        real_contact_area=full(real_area),
+        contact_ratio=full(ratio),
+        relative_indentation=full(rel),
+        asperity_contact_radius=full(a_i),
+        asperity_indentation=full(delta_i),
+        asperity_modulus=full(fp.micro_coefficient * a_i**gamma),
+        asperities_in_contact=full(n),
+        adhesion_force=full(n * f_adh_i),
+        apparent_load=full(f_app),
+        shear_strength=full(tau),
         validity_flags=flags,
         inputs=inputs,
     )

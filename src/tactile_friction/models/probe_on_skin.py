@@ -18,7 +18,7 @@ replaces F in the area laws (Eq 2.12 and 2.21, via Eq 2.27), while the deformati
 the applied load F. ``adhesion="none"`` is the Hertz reading.
 
 Power laws: by default C0, alpha and Ci, beta are fitted to the layered curve E*_eff(a)
-(Eq 2.9) over the length scales actually in use (recommended in MODEL_NOTES); the thesis's
+(Eq 2.9) over the length scales actually in use (docs/errata.md); the thesis's
 printed constants are available as :data:`THESIS_CH23_LAWS` with their unit reading stated.
 """
 
@@ -34,7 +34,7 @@ from ..results import ResultMixin, quantity_field
 from ..skin.powerlaw import PowerLaw
 from ..skin.skin import LayeredSkin, skin_preset
 from ..units import InputError, check_array
-from ..validity import flag
+from ..validity import flag, flag_non_finite
 
 __all__ = [
     "DEFAULT_FEATURE_DENSITY", "DEFAULT_ROUGHNESS_RZ", "ProbeResult", "THESIS_CH23_LAWS",
@@ -78,6 +78,17 @@ def real_contact_area_coefficient(probe_radius, macro_law: PowerLaw, meso_law: P
 
     .. math:: K_1 = \pi^2\left(\frac{3}{2\pi}\right)^{\frac{2}{3+\beta}}\frac{3+\beta}{4+\beta}
         K_0^{\frac{2(1+\beta)}{3+\beta}}\eta^{\frac{1+\beta}{3+\beta}}K_i^2
+
+    Parameters
+    ----------
+    probe_radius : array_like
+        R0 [m], > 0.
+    macro_law, meso_law : PowerLaw
+        E0 = C0 a0^alpha (Eq 2.11) and Ei = Ci ai^beta (Eq 2.19).
+    feature_density : array_like
+        eta of the microrelief [1/m^2], > 0.
+    plateau_radius : array_like
+        R_i [m], > 0 (Eq 2.14).
     """
     beta = meso_law.exponent
     k0 = macro_law.area_constant(probe_radius)
@@ -127,6 +138,21 @@ def real_contact_area_integral(probe_radius, normal_load, macro_law: PowerLaw,
     (Eq 2.15-2.18 with the 1/pi erratum of Eq 2.17). Integrated over all loads at once with
     :func:`scipy.integrate.quad_vec` after the substitution r = a0 sin(theta), which removes the
     square-root singularity at the contact edge. An independent check of the closed form.
+
+    Parameters
+    ----------
+    probe_radius : float
+        R0 [m], > 0.
+    normal_load : array_like
+        Load F [N] (the apparent load when adhesion is included), >= 0.
+    macro_law, meso_law : PowerLaw
+        E0 = C0 a0^alpha (Eq 2.11) and Ei = Ci ai^beta (Eq 2.19).
+    feature_density : float
+        eta of the microrelief [1/m^2], > 0.
+    plateau_radius : array_like
+        R_i [m], > 0 (Eq 2.14).
+    epsrel : float, optional
+        Relative tolerance of :func:`scipy.integrate.quad_vec`.
     """
     f = np.atleast_1d(check_array(normal_load, "normal_load", "N", min_inclusive=True))
     eta = float(feature_density)
@@ -147,7 +173,15 @@ def real_contact_area_integral(probe_radius, normal_load, macro_law: PowerLaw,
 
 
 def fit_load_power_law(normal_load, friction_force):
-    """Fit F_mu = k F^n (Eq 2.8) in log-log axes; returns (k [N^(1-n)], n [-])."""
+    """Fit F_mu = k F^n (Eq 2.8) in log-log axes; returns (k [N^(1-n)], n [-]).
+
+    Parameters
+    ----------
+    normal_load : array_like
+        Normal loads F [N], > 0, at least two.
+    friction_force : array_like
+        Friction forces F_mu [N] at those loads, > 0.
+    """
     f = check_array(normal_load, "normal_load", "N", allow_nan=False).ravel()
     fm = check_array(friction_force, "friction_force", "N", allow_nan=False).ravel()
     if f.size < 2:
@@ -205,12 +239,19 @@ def probe_on_forearm(probe_radius, normal_load, *, shear_strength, loss_fraction
                      adhesion: str = "macro") -> ProbeResult:
     r"""Friction of a smooth sphere on the volar forearm over a set of loads (Eq 2.11-2.28).
 
+    The per-load fields have the shape of ``normal_load`` (a scalar load gives scalars). A NaN
+    load gives NaN results for that load only, marked invalid with the warning
+    ``"normal_load is not finite"`` (:func:`tactile_friction.validity.flag_non_finite`); the
+    power laws and F_mu = k F^n are fitted over the finite loads. The other parameters are
+    scalars and must be finite.
+
     Parameters
     ----------
     probe_radius : float
         R0 [m], > 0.
     normal_load : array_like
-        Applied loads F [N], > 0 (at least two for the power-law fit).
+        Applied loads F [N], > 0 (at least two finite ones for the fit of k and n; NaN
+        elements give NaN results).
     shear_strength : float
         Interfacial shear strength tau [Pa], >= 0 (the thesis's fitting parameter).
     loss_fraction : float, optional
@@ -230,7 +271,9 @@ def probe_on_forearm(probe_radius, normal_load, *, shear_strength, loss_fraction
         JKR on the whole probe (default; W12 = 0 makes it Hertz) or no adhesion.
     """
     r0 = float(check_array(probe_radius, "probe_radius", "m", allow_nan=False))
-    f = np.atleast_1d(check_array(normal_load, "normal_load", "N", allow_nan=False))
+    load = check_array(normal_load, "normal_load", "N")
+    f = np.atleast_1d(load)
+    finite = np.isfinite(f)
     tau = float(check_array(shear_strength, "shear_strength", "Pa", min_inclusive=True,
                             allow_nan=False))
     beta = float(check_array(loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0,
@@ -245,7 +288,8 @@ def probe_on_forearm(probe_radius, normal_load, *, shear_strength, loss_fraction
     r_i = float(plateau_radius(eta, rz))
     if isinstance(laws, str):
         if laws == "fitted":
-            macro, meso = _fitted_laws(sk, r0, f, eta, r_i)
+            macro, meso = (_fitted_laws(sk, r0, f[finite], eta, r_i) if finite.any()
+                           else (None, None))     # no finite load to fit over
         elif laws == "thesis":
             macro, meso = THESIS_CH23_LAWS
         else:
@@ -254,24 +298,37 @@ def probe_on_forearm(probe_radius, normal_load, *, shear_strength, loss_fraction
         macro, meso = laws
 
     f_eff = apparent_load(f, pull_off_force(r0, w)) if adhesion == "macro" else f
-    a0 = macro.contact_radius(r0, f_eff)                                   # Eq 2.12-2.13
+    if macro is None:
+        a0, real = np.full(f.shape, np.nan), np.full(f.shape, np.nan)
+        law_values = (np.nan,) * 4
+    else:
+        a0 = macro.contact_radius(r0, f_eff)                               # Eq 2.12-2.13
+        real = real_contact_area_closed_form(r0, f_eff, macro, meso, eta, r_i)  # Eq 2.21-2.22
+        law_values = (macro.coefficient, macro.exponent, meso.coefficient, meso.exponent)
     area0 = np.pi * a0**2
-    real = real_contact_area_closed_form(r0, f_eff, macro, meso, eta, r_i)  # Eq 2.21-2.22
     f_adh = tau * real                                                      # Eq 2.3
     f_def = 0.1875 * beta * a0 / r0 * f                                     # Eq 2.4
     f_mu = f_adh + f_def                                                    # Eq 2.28
-    k, n = fit_load_power_law(f, f_mu) if f.size >= 2 else (float("nan"), float("nan"))
+    k, n = (fit_load_power_law(f[finite], f_mu[finite]) if np.count_nonzero(finite) >= 2
+            else (float("nan"), float("nan")))
 
-    flags = flag("contact_ratio", real >= area0)
+    flags = flag_non_finite(normal_load=f)
+    flags |= flag("contact_ratio", real >= area0)
     flags |= flag("hertz_accuracy", a0**2 / r0**2 > 0.025)
-    flags |= flag("power_law_range", ~macro.covers(a0))
+    if macro is not None:
+        flags |= flag("power_law_range", ~macro.covers(a0) & np.isfinite(a0))
+
+    def shaped(x):
+        return np.reshape(x, load.shape)
+
     return ProbeResult(
-        normal_load=f, apparent_load=f_eff, apparent_contact_radius=a0,
-        apparent_contact_area=area0, real_contact_area=real, adhesion_friction_force=f_adh,
-        deformation_friction_force=f_def, friction_force=f_mu, friction_coefficient=f_mu / f,
-        coefficient_k=k, exponent_n=n, macro_coefficient=macro.coefficient,
-        macro_exponent=macro.exponent, meso_coefficient=meso.coefficient,
-        meso_exponent=meso.exponent, plateau_radius=r_i, validity_flags=flags,
+        normal_load=shaped(f), apparent_load=shaped(f_eff), apparent_contact_radius=shaped(a0),
+        apparent_contact_area=shaped(area0), real_contact_area=shaped(real),
+        adhesion_friction_force=shaped(f_adh), deformation_friction_force=shaped(f_def),
+        friction_force=shaped(f_mu), friction_coefficient=shaped(f_mu / f),
+        coefficient_k=k, exponent_n=n, macro_coefficient=law_values[0],
+        macro_exponent=law_values[1], meso_coefficient=law_values[2],
+        meso_exponent=law_values[3], plateau_radius=r_i, validity_flags=shaped(flags),
         inputs={"probe_radius": r0, "shear_strength": tau, "loss_fraction": beta,
                 "work_of_adhesion": w, "skin": sk.name, "feature_density": eta,
                 "roughness_rz": rz, "laws": laws if isinstance(laws, str) else "given",

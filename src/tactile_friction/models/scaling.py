@@ -51,6 +51,14 @@ def scaling_coefficients(shear_strength, loss_fraction, modulus, apparent_contac
         A0 [m^2], > 0.
     normal_load : array_like
         F_n [N], > 0.
+    with_prefactors : bool, optional
+        Multiply by the numeric prefactors of Eq 4-5 (False: the constants as Paper D quotes
+        them).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(c_adh, c_def)``.
     """
     tau = check_array(shear_strength, "shear_strength", "Pa", min_inclusive=True)
     beta = check_array(loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0,
@@ -70,7 +78,18 @@ def texture_friction_scaling(radius_over_spacing, deformation_coefficient,
     r"""Paper D Eq 6: :math:`\mu = C_{def}(R/\lambda)^{-2/3} + C_{adh}(R/\lambda)^{2/3}`.
 
     Gives the full two-term coefficient when the coefficients carry their prefactors.
-    Returns ``(mu, mu_def, mu_adh)``.
+
+    Parameters
+    ----------
+    radius_over_spacing : array_like
+        R/lambda [-], > 0.
+    deformation_coefficient, adhesion_coefficient : array_like
+        C_def and C_adh [-], >= 0 (:func:`scaling_coefficients`).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(mu, mu_def, mu_adh)``.
     """
     x = check_array(radius_over_spacing, "radius_over_spacing", "")
     c_def = check_array(deformation_coefficient, "deformation_coefficient", "",
@@ -85,6 +104,19 @@ def asperity_contact_radius(tip_radius, spacing, normal_load, apparent_contact_a
     r"""Hertz contact radius of one asperity, Paper D Eq 7 with Eq 2-3 [m].
 
     :math:`a = (3F_{n,i}R/(4E^*))^{1/3}` with :math:`F_{n,i} = F_n\lambda^2/A_0`.
+
+    Parameters
+    ----------
+    tip_radius : array_like
+        R [m], > 0.
+    spacing : array_like
+        lambda [m], > 0.
+    normal_load : array_like
+        F_n [N], >= 0.
+    apparent_contact_area : array_like
+        A0 [m^2], > 0.
+    modulus : array_like
+        E* [Pa], > 0.
     """
     r = check_array(tip_radius, "tip_radius", "m")
     lam = check_array(spacing, "spacing", "m")
@@ -99,6 +131,15 @@ def minimum_modulus_for_elastic_contact(radius_over_spacing, normal_load,
     r"""Paper D Eq 8: :math:`E^*_{min} = \tfrac34 (R/\lambda)^{-2} F_n/A_0` [Pa].
 
     86 MPa for R/lambda = 0.017, F_n = 2 N and A0 = 60 mm^2 (Paper D Sec 3.1.2).
+
+    Parameters
+    ----------
+    radius_over_spacing : array_like
+        R/lambda [-], > 0.
+    normal_load : array_like
+        F_n [N], >= 0.
+    apparent_contact_area : array_like
+        A0 [m^2], > 0.
     """
     x = check_array(radius_over_spacing, "radius_over_spacing", "")
     f = check_array(normal_load, "normal_load", "N", min_inclusive=True)

@@ -8,14 +8,30 @@ import os
 from pathlib import Path
 
 from ..fileio import write_atomic
-from .checks import CHECKS, CheckResult, CheckSpec, run_checks
+from .checks import CheckResult, CheckSpec, Computed, all_checks, run_checks
+from .literature import literature_points
 
-__all__ = ["CHECKS", "CheckResult", "CheckSpec", "run_checks", "write_report"]
+__all__ = ["CheckResult", "CheckSpec", "Computed", "all_checks", "literature_points", "run_checks",
+           "write_report"]
 
 
 def write_report(output: str | os.PathLike, results: list[CheckResult], *, command: str,
                  version: str, figures_progress=None) -> tuple[Path, Path]:
-    """Render the figures and write ``report.html`` and ``validation.json`` into ``output``."""
+    """Render the figures and write ``report.html`` and ``validation.json`` into ``output``.
+
+    Parameters
+    ----------
+    output : str or path
+        Directory to write into (created if missing).
+    results : list of CheckResult
+        The evaluated checks (:func:`run_checks`).
+    command : str
+        The command line, recorded in both files.
+    version : str
+        Package version, recorded in both files.
+    figures_progress : callable, optional
+        Called with each figure's name after it is rendered.
+    """
     from .figures import render_all
     from .html import build_html
 

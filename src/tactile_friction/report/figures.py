@@ -13,23 +13,29 @@ from ..models.ball_on_texture import ball_on_texture
 from ..models.finger_on_texture import finger_on_texture
 from ..models.probe_on_skin import probe_on_forearm
 from ..skin import skin_preset
-from .checks import PROBE_LOSS_FRACTION, PROBE_SHEAR_STRENGTH, literature_points
+from .checks.probe import PROBE_LOSS_FRACTION, PROBE_SHEAR_STRENGTH
+from .literature import literature_points
 
 __all__ = ["FIGURES", "render_all"]
 
 
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    plt.rcParams.update({"font.size": 10, "axes.grid": True, "grid.alpha": 0.3,
-                         "figure.dpi": 110, "savefig.bbox": "tight"})
-    return plt
+_STYLE = {"font.size": 10, "axes.grid": True, "grid.alpha": 0.3, "figure.dpi": 110,
+          "savefig.bbox": "tight"}
 
 
-def fig_modulus_vs_length_scale(plt):
+class _Figures:
+    """``subplots`` as pyplot has it, on standalone Figures: no backend is chosen and no global
+    state of the user's matplotlib is changed."""
+
+    @staticmethod
+    def subplots(*args, figsize=None, **kwargs):
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=figsize)
+        return fig, fig.subplots(*args, **kwargs)
+
+
+def _fig_modulus_vs_length_scale(plt):
     """E*_eff(a) with the Table 2 band and the literature points (Fig 2.3, Paper B Fig 5)."""
     fig, ax = plt.subplots(figsize=(7, 4.8))
     a = np.geomspace(1e-7, 3e-2, 300)
@@ -53,7 +59,7 @@ def fig_modulus_vs_length_scale(plt):
     return fig
 
 
-def fig_modulus_vs_indentation(plt):
+def _fig_modulus_vs_indentation(plt):
     """E*_eff against indentation for several indenter radii, delta <= 0.25 R (Paper B Fig 6)."""
     fig, ax = plt.subplots(figsize=(7, 4.5))
     skin = skin_preset("forearm-dry")
@@ -71,7 +77,7 @@ def fig_modulus_vs_indentation(plt):
     return fig
 
 
-def fig_probe_areas(plt):
+def _fig_probe_areas(plt):
     """A0 and A_real against load for the 7.8 mm glass probe (Ch 2.2)."""
     fig, ax = plt.subplots(figsize=(7, 4.5))
     loads = np.geomspace(0.01, 2.0, 60)
@@ -90,7 +96,7 @@ def fig_probe_areas(plt):
     return fig
 
 
-def fig_probe_exponents(plt):
+def _fig_probe_exponents(plt):
     """Exponent n of the nine Table 2.2 cases by skin condition (Fig 2.5)."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
     colors = {"cleaned": "C0", "normal": "C2", "hydrated": "C3"}
@@ -114,7 +120,7 @@ def fig_probe_exponents(plt):
     return fig
 
 
-def fig_contact_vs_texture(plt):
+def _fig_contact_vs_texture(plt):
     """Contact ratio and relative indentation against spacing and tip radius at 1 N (Fig 3.3)."""
     fig, axes = plt.subplots(2, 2, figsize=(9, 6.5))
     lam = np.geomspace(10e-6, 300e-6, 100)
@@ -169,18 +175,18 @@ def _bars(plt, skin: str, title: str):
     return fig
 
 
-def fig_dry_textures(plt):
+def _fig_dry_textures(plt):
     """Model against measured mu for the dry textures, adhesion / deformation split (Ch 4.2)."""
     return _bars(plt, "normal", "Dry skin, 1 N: one fitted tau = {tau:.2f} MPa, W12 = {w:g} mN/m")
 
 
-def fig_damp_textures(plt):
+def _fig_damp_textures(plt):
     """Damp skin: measured against the model with W12 = 100 mN/m (Ch 4.2, Fig 4.10)."""
     return _bars(plt, "damp", "Damp skin, 1 N: tau = {tau:.2f} MPa, W12 = {w:g} mN/m "
                  "(stratum corneum softening not modelled)")
 
 
-def fig_ball_on_disk(plt):
+def _fig_ball_on_disk(plt):
     """PP ball on textures: contact ratio and relative indentation against lambda/R (Paper C Fig 3)."""
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
     ratio = np.geomspace(2, 100, 100)
@@ -202,32 +208,39 @@ def fig_ball_on_disk(plt):
 
 FIGURES = [
     ("modulus-length-scale", "E*_eff(a) with its range band and the literature points "
-     "(Thesis Fig 2.3, Paper B Fig 5)", fig_modulus_vs_length_scale),
+     "(Thesis Fig 2.3, Paper B Fig 5)", _fig_modulus_vs_length_scale),
     ("modulus-indentation", "E*_eff against indentation for several radii (Paper B Fig 6)",
-     fig_modulus_vs_indentation),
-    ("probe-areas", "A0 and A_real against load for the forearm probe (Ch 2.2)", fig_probe_areas),
+     _fig_modulus_vs_indentation),
+    ("probe-areas", "A0 and A_real against load for the forearm probe (Ch 2.2)", _fig_probe_areas),
     ("probe-exponents", "Exponent n of the nine Table 2.2 cases by skin condition (Fig 2.5)",
-     fig_probe_exponents),
+     _fig_probe_exponents),
     ("texture-contact", "Contact ratio and relative indentation against spacing and tip radius "
-     "at 1 N (Fig 3.3)", fig_contact_vs_texture),
+     "at 1 N (Fig 3.3)", _fig_contact_vs_texture),
     ("dry-textures", "Model against measured coefficient of friction, dry textures, with the "
-     "adhesion / deformation split (Ch 4.2)", fig_dry_textures),
-    ("damp-textures", "Damp skin (Ch 4.2, Fig 4.10)", fig_damp_textures),
+     "adhesion / deformation split (Ch 4.2)", _fig_dry_textures),
+    ("damp-textures", "Damp skin (Ch 4.2, Fig 4.10)", _fig_damp_textures),
     ("ball-on-disk", "Ball-on-disk contact ratio against lambda/R (Paper C Fig 3)",
-     fig_ball_on_disk),
+     _fig_ball_on_disk),
 ]
 
 
 def render_all(progress=None) -> list[tuple[str, str, bytes]]:
-    """Render every figure to PNG bytes: a list of (name, caption, png)."""
-    plt = _plt()
+    """Render every figure to PNG bytes: a list of (name, caption, png).
+
+    Parameters
+    ----------
+    progress : callable, optional
+        Called with each figure's name after it is rendered.
+    """
+    import matplotlib
+
     out = []
-    for name, caption, make in FIGURES:
-        fig = make(plt)
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png")
-        plt.close(fig)
-        out.append((name, caption, buf.getvalue()))
-        if progress is not None:
-            progress(name)
+    with matplotlib.rc_context(_STYLE):
+        for name, caption, make in FIGURES:
+            fig = make(_Figures)
+            buf = io.BytesIO()
+            fig.savefig(buf, format="png")
+            out.append((name, caption, buf.getvalue()))
+            if progress is not None:
+                progress(name)
     return out

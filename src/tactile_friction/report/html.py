@@ -45,7 +45,17 @@ def _published(c: CheckResult) -> str:
 
 def build_html(results: list[CheckResult], figures: list[tuple[str, str, bytes]], *,
                version: str, date: str, command: str) -> str:
-    """The report as one HTML document with the figures embedded as PNG data URIs."""
+    """The report as one HTML document with the figures embedded as PNG data URIs.
+
+    Parameters
+    ----------
+    results : list of CheckResult
+        The evaluated checks, in report order (grouped by ``group``).
+    figures : list of (name, caption, png)
+        Rendered figures (:func:`~.figures.render_all`).
+    version, date, command : str
+        Package version, date and command line shown in the header.
+    """
     n_ok = sum(r.agrees for r in results)
     rows = []
     group = None

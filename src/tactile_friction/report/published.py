@@ -12,12 +12,21 @@ the agreement rule that matches the printed precision:
 * ``greater``: larger than the value (for "n > 1" statements);
 * ``band``: a measured value (``value``) that must lie inside a band the model computes; the
   check decides agreement itself (Paper B literature moduli against the E*_eff(a) band).
+
+The printed values are data: ``data/published_values.csv`` holds one row per check id, read by
+:func:`published_for`. A ``relative`` row without a value compares with a reference the check
+computes from the model (:class:`~.checks.registry.Computed`).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cache
+
+from ..data import read_table
+
+__all__ = ["Published", "published_for"]
 
 
 @dataclass(frozen=True)
@@ -34,6 +43,13 @@ class Published:
     tolerance: float = 0.0
 
     def agrees(self, computed: float) -> bool:
+        """Whether ``computed`` agrees with the printed value under the rule.
+
+        Parameters
+        ----------
+        computed : float
+            The value the model computes, in the unit of the check.
+        """
         if computed is None or not math.isfinite(computed):
             return False
         half = 0.5 * 10.0 ** (-self.decimals) * (1 + 1e-9)
@@ -62,3 +78,34 @@ class Published:
         if self.rule == "relative":
             out["tolerance"] = self.tolerance
         return out
+
+
+def _number(text: str) -> float | None:
+    return float(text) if text else None
+
+
+@cache
+def _printed() -> dict[str, Published]:
+    out = {}
+    for r in read_table("published_values"):
+        if r["id"] in out:
+            raise ValueError(f"published_values.csv: {r['id']!r} appears twice")
+        out[r["id"]] = Published(r["text"], r["source"], r["rule"], value=_number(r["value"]),
+                                 low=_number(r["low"]), high=_number(r["high"]),
+                                 decimals=int(r["decimals"] or 0),
+                                 tolerance=_number(r["tolerance"]) or 0.0)
+    return out
+
+
+def published_for(check_id: str) -> Published:
+    """The printed value of check ``check_id``, from ``data/published_values.csv``.
+
+    Parameters
+    ----------
+    check_id : str
+        The check's identifier, the ``id`` column of the table.
+    """
+    try:
+        return _printed()[check_id]
+    except KeyError:
+        raise KeyError(f"no row {check_id!r} in published_values.csv") from None

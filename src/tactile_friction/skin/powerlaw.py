@@ -117,7 +117,10 @@ class PowerLaw:
 
 
 def fit_power_law(length_scale, modulus, *, source: str = "") -> PowerLaw:
-    """Least-squares fit of ln E = ln C + x ln a (a straight line in log-log axes).
+    """Local power law E* = C a^x (Eq 2.11 / 2.19, Fig 2.3) by least squares in log-log axes.
+
+    Fits ln E = ln C + x ln a, as the thesis describes E*_eff(a) locally at each scale
+    (Ch 2.2.1); the fitted range is stored in the result.
 
     Parameters
     ----------

@@ -171,5 +171,11 @@ SKIN_PRESETS: dict[str, LayeredSkin] = _load_presets()
 
 
 def skin_preset(name: str) -> LayeredSkin:
-    """A bundled layered-skin preset by name (``forearm-dry``, ``forearm-wet``)."""
+    """A bundled layered-skin preset by name: Thesis Table 2.1 averages, Paper B Table 2 ranges.
+
+    Parameters
+    ----------
+    name : str
+        ``forearm-dry`` or ``forearm-wet`` (dry or wet stratum corneum of Table 2.1).
+    """
     return lookup(SKIN_PRESETS, name, "skin_preset")

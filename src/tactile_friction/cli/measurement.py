@@ -4,15 +4,17 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import sys
 from pathlib import Path
 
 import numpy as np
 
-from .units import InputError, as_si
+from ..units import InputError, as_si
+from ._args import add_format
+from ._output import emit_json, provenance, write_file, write_json_file
 
-__all__ = ["add_measurement_parsers"]
+__all__ = ["add_parsers", "run_analyze", "run_finger_profile", "run_indentation",
+           "run_simulate"]
 
 STROKE_COLUMNS = ["file", "index", "direction", "start_time", "end_time", "steady_start",
                   "steady_end", "friction_coefficient", "friction_coefficient_sd",
@@ -22,7 +24,7 @@ STROKE_COLUMNS = ["file", "index", "direction", "start_time", "end_time", "stead
 
 
 def _reader_options(args):
-    from .measurement import ReaderOptions
+    from ..measurement import ReaderOptions
 
     units = {}
     if args.force_unit:
@@ -39,7 +41,7 @@ def _reader_options(args):
 
 
 def _analysis_options(args):
-    from .measurement import AnalysisOptions
+    from ..measurement import AnalysisOptions
 
     return AnalysisOptions(
         min_normal_load=float(as_si(args.min_normal_load, "--min-normal-load", "N")),
@@ -70,11 +72,23 @@ def _csv_text(analyses) -> str:
     return buf.getvalue()
 
 
-def _cmd_analyze(args, argv, emit_json, version):
+def run_analyze(args) -> int:
+    """``tactile analyze``: recordings to coefficients of friction per stroke (Paper E).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments, with ``argv`` (the command line after ``tactile``).
+    """
     from tqdm import tqdm
 
-    from .fileio import write_atomic
-    from .measurement import MeasurementFileError, analyze_recording, read_recording, repeat_trend
+    from ..measurement import (
+        MeasurementFileError,
+        analyze_recording,
+        read_recording,
+        repeat_trend,
+        strokes_in_direction,
+    )
 
     ropts, aopts = _reader_options(args), _analysis_options(args)
     analyses, recordings, errors = [], [], []
@@ -86,16 +100,7 @@ def _cmd_analyze(args, argv, emit_json, version):
             errors.append(str(exc))
             continue
         recordings.append(rec)
-        an = analyze_recording(rec, aopts)
-        if args.direction != "all":
-            kept = tuple(s for s in an.strokes if s.direction == args.direction)
-            from .measurement import population_sd
-
-            mus = np.array([s.friction_coefficient for s in kept])
-            an = type(an)(an.path, kept, float(mus.mean()) if mus.size else float("nan"),
-                          population_sd(mus), an.duration, an.samples, an.excluded_samples,
-                          an.warnings + ((f"only '{args.direction}' strokes kept",)),
-                          an.hydration)
+        an = strokes_in_direction(analyze_recording(rec, aopts), args.direction)
         analyses.append(an)
     if errors:
         for e in errors:
@@ -116,17 +121,15 @@ def _cmd_analyze(args, argv, emit_json, version):
     if args.output:
         out = Path(args.output)
         out.mkdir(parents=True, exist_ok=True)
-        from .measurement.plots import plot_recording
+        from ..measurement.plots import plot_recording
 
         for rec, an in zip(recordings, analyses, strict=True):
             png = plot_recording(rec, an, aopts.min_normal_load)
-            write_atomic(out / (Path(rec.path).stem + ".png"), png)
-        write_atomic(out / "strokes.csv", _csv_text(analyses))
-        write_atomic(out / "analysis.json", json.dumps(
-            {**payload, "version": version, "command": "tactile " + " ".join(argv)}, indent=2,
-            default=lambda v: None))
+            write_file(out / (Path(rec.path).stem + ".png"), png)
+        write_file(out / "strokes.csv", _csv_text(analyses))
+        write_json_file(out / "analysis.json", payload, args.argv)
     if args.format == "json":
-        emit_json(payload, argv)
+        emit_json(payload, args.argv)
     elif args.format == "csv":
         sys.stdout.write(_csv_text(analyses))
     else:
@@ -162,18 +165,24 @@ def _list_or_file(text, name, unit, column):
     """A comma-separated list of quantities, or a CSV file with a column ``column``."""
     p = Path(text)
     if p.is_file():
-        from .measurement.io import read_columns
+        from ..measurement.io import read_columns
 
         values, _ = read_columns(p, {column: (column, unit)})
         return values[column]
     return np.array([as_si(v.strip(), name, unit) for v in text.split(",") if v.strip()])
 
 
-def _cmd_finger_profile(args, argv, emit_json, version):
-    from .bodies import finger_preset
-    from .bodies.finger import Fingerpad
-    from .measurement import fit_inkpad, ridge_geometry, write_finger_file
-    from .measurement.io import read_columns
+def run_finger_profile(args) -> int:
+    """``tactile finger-profile``: inkpad prints and replica widths to a finger file (Ch 3.2.1).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments, with ``argv`` (the command line after ``tactile``).
+    """
+    from ..bodies import Fingerpad, finger_preset, write_finger_file
+    from ..measurement import fit_inkpad, ridge_geometry
+    from ..measurement.io import read_columns
 
     base = finger_preset("thesis-index")
     radius = float(as_si(args.finger_radius, "--finger-radius", "m"))
@@ -186,14 +195,14 @@ def _cmd_finger_profile(args, argv, emit_json, version):
               "micro_exponent": float(as_si(args.micro_exponent, "--micro-exponent", "",
                                             minimum=-3.0, maximum=3.0))}
     se = {}
-    provenance = []
+    sources = []
     if args.inkpad:
         values, _ = read_columns(args.inkpad, {"load": ("load", "N"), "area": ("area", "m^2")})
         fit = fit_inkpad(values["load"], values["area"], radius)
         fields.update(area_exponent=fit.area_exponent, modulus_at_1N=fit.modulus_at_1N)
         se.update(area_exponent=fit.area_exponent_se, modulus_at_1N=fit.modulus_at_1N_se)
         payload["inkpad"] = vars(fit)
-        provenance.append(f"inkpad fit of {fit.points} prints in {args.inkpad}")
+        sources.append(f"inkpad fit of {fit.points} prints in {args.inkpad}")
     if args.ridge_widths or args.furrow_widths:
         if not (args.ridge_widths and args.furrow_widths):
             raise InputError("give both --ridge-widths and --furrow-widths")
@@ -202,20 +211,20 @@ def _cmd_finger_profile(args, argv, emit_json, version):
         fields.update(ridge_density=geo.ridge_density, ridge_half_width=geo.ridge_half_width)
         se.update(ridge_density=geo.ridge_density_se, ridge_half_width=geo.ridge_half_width_se)
         payload["replica"] = vars(geo)
-        provenance.append("ridge and furrow widths of a replica")
-    if not provenance:
+        sources.append("ridge and furrow widths of a replica")
+    if not sources:
         raise InputError("give --inkpad FILE and/or --ridge-widths and --furrow-widths")
-    finger = Fingerpad(**fields, name=args.name, source="; ".join(provenance))
+    finger = Fingerpad(**fields, name=args.name, source="; ".join(sources))
     payload["finger"] = {**fields, "modulus_exponent": finger.modulus_exponent,
                          "macro_coefficient": finger.macro_coefficient,
                          "ridge_area_ratio": finger.ridge_area_ratio}
     payload["standard_error"] = se
     if args.output:
         write_finger_file(args.output, finger, uncertainties=se,
-                          provenance=f"tactile {' '.join(argv)} ({version})")
+                          provenance=provenance(args.argv))
         payload["output"] = str(args.output)
     if args.format == "json":
-        emit_json(payload, argv)
+        emit_json(payload, args.argv)
         return 0
     print(f"tactile finger-profile: {args.name} (R0 = {radius * 1e3:g} mm)")
     if "inkpad" in payload:
@@ -236,10 +245,17 @@ def _cmd_finger_profile(args, argv, emit_json, version):
     return 0
 
 
-def _cmd_indentation(args, argv, emit_json, version):
-    from .measurement import analyze_indentation
-    from .measurement.io import read_columns
-    from .skin import skin_preset
+def run_indentation(args) -> int:
+    """``tactile indentation``: a curve to a reduced modulus at its scale (Paper B Eq 7-9).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments, with ``argv`` (the command line after ``tactile``).
+    """
+    from ..measurement import analyze_indentation
+    from ..measurement.io import read_columns
+    from ..skin import skin_preset
 
     values, _ = read_columns(args.file, {"depth": (args.depth_column, "m"),
                                          "load": (args.load_column, "N")})
@@ -262,7 +278,7 @@ def _cmd_indentation(args, argv, emit_json, version):
                "inputs": {"file": str(args.file), "tip": args.tip, **kw,
                           "skin_preset": skin.name}}
     if args.format == "json":
-        emit_json(payload, argv)
+        emit_json(payload, args.argv)
         return 0
     print(f"tactile indentation: {args.file} ({args.tip} tip)")
     print(f"  max depth {res.max_depth * 1e6:.4g} um at {res.max_load * 1e3:.4g} mN; length "
@@ -276,9 +292,15 @@ def _cmd_indentation(args, argv, emit_json, version):
     return 0
 
 
-def _cmd_simulate(args, argv, emit_json, version):
-    from .fileio import write_atomic
-    from .measurement import simulate_recording
+def run_simulate(args) -> int:
+    """``tactile simulate``: a simulated recording with its ground truth.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments, with ``argv`` (the command line after ``tactile``).
+    """
+    from ..measurement import simulate_recording
 
     stick = [int(v) for v in args.stick_slip.split(",") if v.strip()] if args.stick_slip else []
     sim = simulate_recording(strokes=args.strokes,
@@ -287,13 +309,12 @@ def _cmd_simulate(args, argv, emit_json, version):
                              stick_slip_strokes=stick, seed=args.seed)
     sim.write_csv(args.output, force_unit=args.force_unit)
     truth = Path(args.output).with_suffix(".truth.json")
-    write_atomic(truth, json.dumps({"towards": sim.towards, "strokes": [vars(s) for s in
-                                                                         sim.strokes]},
-                                   indent=2))
+    write_json_file(truth, {"towards": sim.towards, "strokes": [vars(s) for s in sim.strokes]},
+                    args.argv)
     payload = {"output": str(args.output), "truth": str(truth), "samples": int(sim.time.size),
                "strokes": len(sim.strokes)}
     if args.format == "json":
-        emit_json(payload, argv)
+        emit_json(payload, args.argv)
     else:
         print(f"simulated {len(sim.strokes)} strokes ({sim.time[-1]:.1f} s) -> {args.output}; "
               f"ground truth -> {truth}; analyse with: tactile analyze {args.output} "
@@ -301,8 +322,14 @@ def _cmd_simulate(args, argv, emit_json, version):
     return 0
 
 
-def add_measurement_parsers(sub, add_format):
-    """Add analyze, finger-profile, indentation and simulate to the ``tactile`` parser."""
+def add_parsers(sub) -> None:
+    """Add analyze, finger-profile, indentation and simulate to the ``tactile`` parser.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of the ``tactile`` parser.
+    """
     an = sub.add_parser(
         "analyze", help="load-cell recordings -> coefficients of friction per stroke",
         description="Read recordings (CSV: time, Fx, Fy, Fz with units in the header), split "
@@ -343,7 +370,7 @@ def add_measurement_parsers(sub, add_format):
     an.add_argument("--allow-saturation", action="store_true",
                     help="warn about saturated samples instead of failing")
     an.add_argument("--progress", action="store_true", help="always show the progress bar")
-    an.set_defaults(func=_cmd_analyze, needs_emit=True)
+    an.set_defaults(run=run_analyze)
 
     fp = sub.add_parser(
         "finger-profile", help="inkpad prints and replica widths -> a finger file",
@@ -365,7 +392,7 @@ def add_measurement_parsers(sub, add_format):
     fp.add_argument("--name", default="my-finger")
     fp.add_argument("--output", metavar="FILE.toml", help="write the finger file")
     add_format(fp)
-    fp.set_defaults(func=_cmd_finger_profile, needs_emit=True)
+    fp.set_defaults(run=run_finger_profile)
 
     ind = sub.add_parser(
         "indentation", help="load-displacement curve -> reduced modulus at a length scale",
@@ -382,7 +409,7 @@ def add_measurement_parsers(sub, add_format):
                      help="top fraction of the unloading curve for the slope (default 0.25)")
     ind.add_argument("--skin-preset", default="forearm-dry")
     add_format(ind)
-    ind.set_defaults(func=_cmd_indentation, needs_emit=True)
+    ind.set_defaults(run=run_indentation)
 
     si = sub.add_parser("simulate", help="write a simulated recording with its ground truth")
     si.add_argument("--output", required=True, metavar="FILE.csv")
@@ -394,4 +421,4 @@ def add_measurement_parsers(sub, add_format):
     si.add_argument("--force-unit", choices=("N", "mN"), default="N")
     si.add_argument("--seed", type=int, default=None)
     add_format(si)
-    si.set_defaults(func=_cmd_simulate, needs_emit=True)
+    si.set_defaults(run=run_simulate)

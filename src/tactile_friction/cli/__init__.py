@@ -1,0 +1,98 @@
+"""The ``tactile`` command line: the parser, and the one place where errors become messages.
+
+Every command is a function ``run_<command>(args) -> int`` in the module of its theme
+(:mod:`.model`, :mod:`.validate`, :mod:`.design`, :mod:`.measurement`) that returns its exit
+status; :func:`main` turns exceptions into one-line messages and the exit statuses of the
+conventions page: 0 the job ran, 1 it found what it checks for does not hold, 2 bad input
+(an argument, an input file, an unusable output path), 3 the environment failed (permission,
+disk full, memory), 130 after Ctrl-C, 141 on a closed pipe, 70 for an unexpected error (a bug).
+"""
+
+from __future__ import annotations
+
+import argparse
+import errno
+import os
+import sys
+from collections.abc import Sequence
+
+from .. import __version__
+from ..units import InputError
+from . import design, measurement, model, validate
+from ._output import use_agg_backend
+
+__all__ = ["build_parser", "main"]
+
+#: OSError numbers that mean the path the user gave cannot be used as given (exit 2); every
+#: other OSError is the environment failing (exit 3).
+_BAD_PATH = {errno.ENOENT, errno.EISDIR, errno.ENOTDIR, errno.ENAMETOOLONG, errno.EEXIST}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``tactile`` parser with every subcommand."""
+    parser = argparse.ArgumentParser(
+        prog="tactile",
+        description="Predict and explain the friction a finger feels on a surface "
+                    "(mechanistic model after van Kuilenburg's thesis). Quantities take "
+                    "units: 5um, 20mN/m, 1N, 47kPa.",
+        epilog="Examples:\n  tactile validate\n  tactile predict --texture R5-L50\n"
+               "  tactile predict --tip-radius 5um --spacing 50um --load 1N --format json\n"
+               "  tactile skin modulus --length-scale 1um:10mm:13\n"
+               "  tactile probe --case 6",
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"tactile {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    model.add_parsers(sub)
+    validate.add_parsers(sub)
+    measurement.add_parsers(sub)
+    design.add_parsers(sub)
+    return parser
+
+
+def _error(message: str, status: int) -> int:
+    print(f"tactile: error: {message}", file=sys.stderr)
+    return status
+
+
+def _os_error(exc: OSError) -> int:
+    where = f"{exc.filename}: " if exc.filename else ""
+    text = f"{where}{exc.strerror or exc}"
+    if exc.errno in _BAD_PATH:
+        return _error(text, 2)
+    return _error(text, 3)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``tactile`` command; returns the exit status.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after ``tactile`` (``sys.argv[1:]`` by default).
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = build_parser().parse_args(argv)
+    if not getattr(args, "run", None):
+        getattr(args, "help_parser", build_parser()).print_help(sys.stderr)
+        return 2
+    args.argv = argv
+    use_agg_backend()
+    try:
+        return int(args.run(args))
+    except InputError as exc:
+        return _error(str(exc), 2)
+    except KeyboardInterrupt:
+        print("tactile: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        # the reader went away (| head): say nothing, and keep Python from failing on exit
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141
+    except MemoryError:
+        return _error("out of memory: try a smaller grid or --chunk-points", 3)
+    except OSError as exc:
+        return _os_error(exc)
+    except Exception as exc:  # noqa: BLE001 - the one place unexpected errors are reported
+        return _error(f"unexpected {type(exc).__name__}: {exc} (this is a bug; please report "
+                      "it with the command that caused it)", 70)

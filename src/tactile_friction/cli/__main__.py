@@ -1,0 +1,8 @@
+"""``python -m tactile_friction.cli``: the ``tactile`` command line."""
+
+import sys
+
+from . import main
+
+if __name__ == "__main__":
+    sys.exit(main())

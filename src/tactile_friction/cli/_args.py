@@ -1,0 +1,160 @@
+"""Reading command-line arguments: quantities with units, ranges, lists, shared flags."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..friction import SHEAR_LAWS
+from ..units import InputError, as_si, parse_range
+
+__all__ = ["add_finger", "add_format", "add_law_parameters", "axis_values", "law_parameters",
+           "quantity", "quantity_or_range", "quantity_or_none"]
+
+
+def quantity(text: str, flag: str, unit: str, **limits):
+    """A quantity flag in SI (``5um`` -> 5e-6); errors name the flag.
+
+    Parameters
+    ----------
+    text : str
+        The flag's text.
+    flag : str
+        The flag, for error messages (``--tip-radius``).
+    unit : str
+        SI unit of the result (``""`` for a plain number).
+    **limits
+        Valid range, as for :func:`tactile_friction.units.as_si`.
+    """
+    return as_si(text, flag, unit, **limits)
+
+
+def quantity_or_none(text: str | None, flag: str, unit: str, **limits):
+    """As :func:`quantity`, and None for an absent flag.
+
+    Parameters
+    ----------
+    text : str or None
+        The flag's text, None when not given.
+    flag, unit : str
+        As for :func:`quantity`.
+    **limits
+        Valid range.
+    """
+    return None if text is None else as_si(text, flag, unit, **limits)
+
+
+def quantity_or_range(text: str, flag: str, unit: str):
+    """One quantity, or a range ``START:STOP:COUNT`` as an array.
+
+    Parameters
+    ----------
+    text : str
+        ``5um`` or ``1um:10mm:13``.
+    flag, unit : str
+        As for :func:`quantity`.
+    """
+    if ":" in text:
+        return parse_range(text, flag, unit)
+    return as_si(text, flag, unit)
+
+
+def axis_values(text: str, flag: str, unit: str, log: bool) -> np.ndarray:
+    """A sweep axis: a range START:STOP:COUNT, a comma list, or a single value.
+
+    Parameters
+    ----------
+    text : str
+        The flag's text.
+    flag, unit : str
+        As for :func:`quantity`.
+    log : bool
+        Log-space a range.
+    """
+    if ":" in text:
+        return parse_range(text, flag, unit, log=True if log else None)
+    vals = [as_si(v.strip(), flag, unit, min_inclusive=unit in ("", "N/m"))
+            for v in text.split(",") if v.strip()]
+    if not vals:
+        raise InputError(f"{flag} = {text!r} has no values")
+    return np.array(vals, dtype=float)
+
+
+def add_format(parser, choices=("table", "json")) -> None:
+    """The ``--format`` flag every command takes.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The command's parser.
+    choices : tuple of str
+        The formats the command writes.
+    """
+    parser.add_argument("--format", choices=choices, default="table",
+                        help="output format (default: table); JSON is SI and carries 'version' "
+                             "and 'command'")
+
+
+def add_finger(parser) -> None:
+    """The ``--finger`` flag: a preset or a finger file, resolved in one place.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The command's parser.
+    """
+    parser.add_argument("--finger", default="thesis-index", metavar="PRESET|FILE",
+                        help="fingerpad preset (default thesis-index) or a finger file (.toml) "
+                             "from tactile finger-profile")
+
+
+def _flag(name: str) -> str:
+    return "--" + name.replace("_", "-")
+
+
+def add_law_parameters(parser) -> None:
+    """``--shear-law`` and one flag per parameter of every law of the registry
+    (:data:`tactile_friction.friction.SHEAR_LAWS`); the constant law's parameter is
+    ``--shear-strength``, which commands add themselves.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The command's parser.
+    """
+    parser.add_argument("--shear-law", choices=tuple(SHEAR_LAWS),
+                        help="shear-strength law: " + "; ".join(
+                            f"{name}: {cls.__doc__.splitlines()[0]}"
+                            for name, cls in SHEAR_LAWS.items()))
+    seen = {"shear_strength"}
+    for name, cls in SHEAR_LAWS.items():
+        for p in cls.PARAMETERS:
+            if p.name in seen:
+                continue
+            seen.add(p.name)
+            parser.add_argument(_flag(p.name), metavar="QUANTITY" if p.unit else "NUMBER",
+                                help=f"{p.description} [{p.unit or '-'}] ({name} law)")
+
+
+def law_parameters(args) -> dict:
+    """The parameters of ``args.shear_law`` that were given, in SI; a parameter of another law
+    is refused.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments of a command with :func:`add_law_parameters`.
+    """
+    given = {p.name: (p, getattr(args, p.name)) for cls in SHEAR_LAWS.values()
+             for p in cls.PARAMETERS if p.name != "shear_strength"
+             and getattr(args, p.name, None) is not None}
+    if args.shear_law is None:
+        if given:
+            raise InputError(f"{', '.join(_flag(k) for k in given)} needs --shear-law")
+        return {}
+    own = {p.name for p in SHEAR_LAWS[args.shear_law].PARAMETERS}
+    foreign = [k for k in given if k not in own]
+    if foreign:
+        raise InputError(f"{', '.join(_flag(k) for k in foreign)} is not a parameter of the "
+                         f"{args.shear_law!r} law (it takes {', '.join(_flag(k) for k in own)})")
+    return {k: as_si(text, _flag(k), p.unit, min_inclusive=p.min_inclusive)
+            for k, (p, text) in given.items()}
