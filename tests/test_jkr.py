@@ -3,11 +3,15 @@ import pytest
 
 from tactile_friction.contact import (
     apparent_load,
+    fixed_grip_pull_off_force,
     hertz_contact_radius,
     hertz_indentation,
     jkr_contact_radius,
+    jkr_contact_radius_from_indentation,
+    jkr_critical_contact_radius,
     jkr_indentation,
     jkr_load_from_contact_radius,
+    jkr_load_from_indentation,
     jkr_zero_load_contact_radius,
     pull_off_force,
     work_of_adhesion_from_surface_energies,
@@ -67,3 +71,65 @@ def test_jkr_round_trip_and_classical_indentation():
 def test_nan_passes_through():
     out = jkr_contact_radius(R, np.array([1e-5, np.nan]), E, 0.02)
     assert np.isfinite(out[0]) and np.isnan(out[1])
+
+
+# -- the JKR curve completed: displacement control, branches, exact pull-off (issue 9 item 7) --
+
+W = 0.05
+
+
+def test_displacement_controlled_radius_solves_paper_c_eq_13():
+    a = np.geomspace(1e-9, 1e-4, 200)
+    delta = a**2 / R - np.sqrt(2 * np.pi * W * a / E)
+    a_min = np.cbrt(np.pi * W * R**2 / (8 * E))          # d(delta)/da = 0
+    stable = a >= a_min
+    back = jkr_contact_radius_from_indentation(R, delta[stable], E, W)
+    np.testing.assert_allclose(back, a[stable], rtol=1e-10)
+
+
+def test_fixed_grip_pull_off_is_five_sixths_pi_r_w():
+    """Under fixed grips the contact separates at the smallest indentation with contact, where
+    the load is -5/6 pi R W (JKR 1971); on the way it passes the most tensile load, the
+    load-controlled pull-off -3/2 pi R W, stably."""
+    c = np.sqrt(2 * np.pi * W / E)
+    d_min = -0.75 * c * np.cbrt(c * R / 4)
+    d = np.linspace(d_min, 0.0, 4001)
+    f = jkr_load_from_indentation(R, d, E, W)
+    assert f[0] == pytest.approx(-fixed_grip_pull_off_force(R, W), rel=1e-9)
+    assert f.min() == pytest.approx(-pull_off_force(R, W), rel=1e-6)
+    assert fixed_grip_pull_off_force(R, W) == pytest.approx(5 / 6 * np.pi * R * W)
+    assert fixed_grip_pull_off_force(R, W) < pull_off_force(R, W)
+    with pytest.raises(InputError, match="^indentation = .* fixed-grip"):
+        jkr_contact_radius_from_indentation(R, 1.01 * d_min, E, W)
+
+
+def test_displacement_control_tends_to_hertz():
+    d = np.array([1e-9, 1e-7, 1e-6])
+    np.testing.assert_allclose(jkr_contact_radius_from_indentation(R, d, E, 0.0),
+                               np.sqrt(d * R), rtol=1e-12)
+    np.testing.assert_allclose(jkr_load_from_indentation(R, d, E, 0.0),
+                               4 / 3 * E * np.sqrt(R) * d**1.5, rtol=1e-10)
+
+
+def test_load_control_keeps_the_stable_branch_and_says_when_a_radius_is_not_on_it():
+    fa = pull_off_force(R, W)
+    f = np.concatenate([[-fa], np.linspace(-fa, 10 * fa, 50)[1:]])
+    a = jkr_contact_radius(R, f, E, W)
+    a_c = jkr_critical_contact_radius(R, E, W)
+    assert a[0] == pytest.approx(a_c, rel=1e-12)             # pull-off at the critical radius
+    assert np.all(a >= a_c * (1 - 1e-12))
+    np.testing.assert_allclose(jkr_load_from_contact_radius(R, a, E, W), f, rtol=1e-9,
+                               atol=1e-12 * fa)
+    with pytest.raises(InputError, match="^contact_radius = .* unstable under load control"):
+        jkr_load_from_contact_radius(R, 0.9 * a_c, E, W)
+    f_low = jkr_load_from_contact_radius(R, 0.9 * a_c, E, W, branch="displacement-controlled")
+    assert -fa < f_low < 0          # on the curve between the two pull-off loads
+
+
+def test_exact_pull_off_load_is_accepted():
+    fa = pull_off_force(R, W)
+    for f in (-fa, -(3 * np.pi * R * W) / 2, np.nextafter(-fa, -np.inf)):
+        assert apparent_load(f, fa) == pytest.approx(fa, rel=1e-12)
+        assert np.isfinite(jkr_contact_radius(R, f, E, W))
+    with pytest.raises(InputError, match="^normal_load = "):
+        apparent_load(-fa * (1 + 1e-9), fa)

@@ -78,6 +78,8 @@ CASES = [
     (contact.jkr_indentation, (5e-6, 1e-4, 1e8, 0.02), {}),
     (contact.jkr_zero_load_contact_radius, (5e-6, 1e8, 0.02), {}),
     (contact.jkr_load_from_contact_radius, (5e-6, 1e-6, 1e8, 0.02), {}),
+    (contact.jkr_critical_contact_radius, (5e-6, 1e8, 0.02), {}),
+    (contact.fixed_grip_pull_off_force, (5e-6, 0.02), {}),
     (contact.max_surface_tensile_stress, (1.0, 1e-3, 0.5), {}),
     (contact.max_von_mises_stress, (1.0, 1e-3, 0.5), {}),
     (contact.contact_stiffness, (1e-3, 1e5), {}),

@@ -13,9 +13,14 @@ import numpy as np
 from ..units import InputError, check_array
 
 __all__ = [
-    "apparent_load", "jkr_contact_radius", "jkr_indentation", "jkr_load_from_contact_radius",
-    "jkr_zero_load_contact_radius", "pull_off_force", "work_of_adhesion_from_surface_energies",
+    "apparent_load", "fixed_grip_pull_off_force", "jkr_contact_radius",
+    "jkr_contact_radius_from_indentation", "jkr_critical_contact_radius", "jkr_indentation",
+    "jkr_load_from_contact_radius", "jkr_load_from_indentation", "jkr_zero_load_contact_radius",
+    "pull_off_force", "work_of_adhesion_from_surface_energies",
 ]
+
+#: Relative tolerance, in units of machine epsilon, at the edges of the JKR branches.
+_ULPS = 8.0
 
 
 def pull_off_force(radius, work_of_adhesion):
@@ -66,12 +71,14 @@ def apparent_load(normal_load, adhesion_force):
     if np.any(np.isinf(f)):
         raise InputError("normal_load = inf is out of range: expected a finite load >= "
                          "-adhesion_force N")
-    below = f + fa < 0
+    margin = f + fa
+    # the exact pull-off load is accepted even when computed another way (a few ulps below)
+    below = margin < -_ULPS * np.finfo(float).eps * np.abs(fa)
     if np.any(below):
         value = np.broadcast_to(f, below.shape)[below].flat[0]
         raise InputError(f"normal_load = {value:g} N is out of range: expected >= "
                          f"-adhesion_force (the JKR pull-off load)")
-    return f + 2.0 * fa + 2.0 * np.sqrt(fa * (f + fa))
+    return f + 2.0 * fa + 2.0 * np.sqrt(fa * np.maximum(margin, 0.0))
 
 
 def jkr_contact_radius(radius, normal_load, reduced_modulus, work_of_adhesion):
@@ -146,10 +153,42 @@ def jkr_zero_load_contact_radius(radius, reduced_modulus, work_of_adhesion):
     return np.cbrt(4.5 * np.pi * r**2 * w / e)
 
 
-def jkr_load_from_contact_radius(radius, contact_radius, reduced_modulus, work_of_adhesion):
+def jkr_critical_contact_radius(radius, reduced_modulus, work_of_adhesion):
+    r"""Contact radius at the load-controlled pull-off, where dF/da = 0 (Johnson, Kendall and
+    Roberts 1971; the minimum of the inverse of Eq 2.26) [m].
+
+    .. math:: a_c = \left(\frac{9\pi W_{12} R^2}{8E^*}\right)^{1/3} = (1/4)^{1/3}\,a_0,
+        \qquad F(a_c) = -\tfrac{3}{2}\pi R W_{12}
+
+    Radii below it lie on the branch that is unstable under load control (stable only under
+    displacement control, down to :func:`fixed_grip_pull_off_force`).
+
+    Parameters
+    ----------
+    radius : array_like
+        Radius of curvature [m], > 0.
+    reduced_modulus : array_like
+        Reduced modulus E* [Pa], > 0.
+    work_of_adhesion : array_like
+        W12 [N/m], >= 0.
+    """
+    r = check_array(radius, "radius", "m")
+    e = check_array(reduced_modulus, "reduced_modulus", "Pa")
+    w = check_array(work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
+    return np.cbrt(9.0 * np.pi * w * r**2 / (8.0 * e))
+
+
+def jkr_load_from_contact_radius(radius, contact_radius, reduced_modulus, work_of_adhesion,
+                                 *, branch: str = "load-controlled"):
     r"""Applied load that gives a JKR contact radius (inverse of Eq 2.26) [N].
 
     .. math:: F = \frac{4E^*a^3}{3R} - \sqrt{8\pi W_{12} E^* a^3}
+
+    Under load control only radii at or above :func:`jkr_critical_contact_radius` are stable
+    (every load above the pull-off load -3/2 pi R W12 has one); a smaller radius is refused
+    with ``branch="load-controlled"`` (the default) instead of being mapped to a load it would
+    jump away from. ``branch="displacement-controlled"`` accepts the whole curve (a radius down
+    to the fixed-grip pull-off and below).
 
     Parameters
     ----------
@@ -161,9 +200,120 @@ def jkr_load_from_contact_radius(radius, contact_radius, reduced_modulus, work_o
         Reduced modulus E* [Pa], > 0.
     work_of_adhesion : array_like
         W12 [N/m], >= 0.
+    branch : {"load-controlled", "displacement-controlled"}
+        Which equilibria are accepted (see above).
     """
     r = check_array(radius, "radius", "m")
     a = check_array(contact_radius, "contact_radius", "m", min_inclusive=True)
     e = check_array(reduced_modulus, "reduced_modulus", "Pa")
     w = check_array(work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
+    if branch not in ("load-controlled", "displacement-controlled"):
+        raise InputError(f"branch = {branch!r} is unknown: expected 'load-controlled' or "
+                         "'displacement-controlled'")
+    if branch == "load-controlled":
+        a_c = jkr_critical_contact_radius(r, e, w)
+        unstable = a < a_c * (1.0 - _ULPS * np.finfo(float).eps)
+        if np.any(unstable):
+            value = np.broadcast_to(a, unstable.shape)[unstable].flat[0]
+            limit = np.broadcast_to(a_c, unstable.shape)[unstable].flat[0]
+            raise InputError(f"contact_radius = {value:g} m is on the JKR branch that is "
+                             f"unstable under load control: expected >= {limit:g} m "
+                             "(9 pi W12 R^2 / (8 E*))^(1/3); use branch='displacement-"
+                             "controlled' for the fixed-grip curve")
     return 4.0 * e * a**3 / (3.0 * r) - np.sqrt(8.0 * np.pi * w * e * a**3)
+
+
+def fixed_grip_pull_off_force(radius, work_of_adhesion):
+    r"""Pull-off force under displacement control (fixed grips), :math:`\tfrac{5}{6}\pi R W_{12}`
+    (Johnson, Kendall and Roberts 1971; Paper C Eq 13 at its minimum indentation) [N].
+
+    The contact separates where d(delta)/da = 0, at :math:`a = (\pi W_{12} R^2/(8E^*))^{1/3}`,
+    under the tensile load -5/6 pi R W12, after passing stably through the load-controlled
+    pull-off load -3/2 pi R W12 of Eq 2.23.
+
+    Parameters
+    ----------
+    radius : array_like
+        Radius of curvature [m], > 0.
+    work_of_adhesion : array_like
+        W12 [N/m], >= 0.
+    """
+    r = check_array(radius, "radius", "m")
+    w = check_array(work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
+    return 5.0 / 6.0 * np.pi * r * w
+
+
+def jkr_contact_radius_from_indentation(radius, indentation, reduced_modulus,
+                                        work_of_adhesion):
+    r"""JKR contact radius at a given indentation (displacement control), from Paper C Eq 13
+    with Eq 2.26 [m].
+
+    .. math:: \delta = \frac{a^2}{R} - \sqrt{\frac{2\pi W_{12} a}{E^*}}
+
+    With :math:`s = \sqrt a` and :math:`c = \sqrt{2\pi W_{12}/E^*}` this is the quartic
+    :math:`s^4/R - c s - \delta = 0`, convex in s; the root on the branch stable under fixed
+    grips (s at or above the minimum of delta, :math:`s_m = (cR/4)^{1/3}`) is found by Newton's
+    method from a start above the root, which converges monotonically. Indentations below the
+    minimum, :math:`\delta_m = -\tfrac{3}{4} c\, s_m`, have no contact and raise. With
+    W12 = 0 it is Hertz, :math:`a = \sqrt{\delta R}`.
+
+    Parameters
+    ----------
+    radius : array_like
+        Radius of curvature [m], > 0.
+    indentation : array_like
+        Indentation delta [m]; negative (tensile) values down to the fixed-grip pull-off.
+    reduced_modulus : array_like
+        Reduced modulus E* [Pa], > 0.
+    work_of_adhesion : array_like
+        W12 [N/m], >= 0.
+    """
+    r = check_array(radius, "radius", "m")
+    d = np.asarray(indentation, dtype=float)
+    e = check_array(reduced_modulus, "reduced_modulus", "Pa")
+    w = check_array(work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
+    if np.any(np.isinf(d)):
+        raise InputError("indentation = inf is out of range: expected a finite indentation")
+    c = np.sqrt(2.0 * np.pi * w / e)
+    s_min = np.cbrt(c * r / 4.0)
+    d_min = -0.75 * c * s_min
+    below = d < d_min * (1.0 + _ULPS * np.finfo(float).eps)
+    if np.any(below):
+        value = np.broadcast_to(d, below.shape)[below].flat[0]
+        limit = np.broadcast_to(d_min, below.shape)[below].flat[0]
+        raise InputError(f"indentation = {value:g} m is out of range: expected >= {limit:g} m "
+                         "(the fixed-grip JKR pull-off, -3/4 c (cR/4)^(1/3), c = "
+                         "sqrt(2 pi W12/E*))")
+    # start above the root: (R d+)^(1/4) + (cR)^(1/3) makes s^4/R - c s - d >= 0
+    s = np.sqrt(np.sqrt(r * np.maximum(d, 0.0))) + np.cbrt(c * r)
+    s = np.broadcast_to(s, np.broadcast_shapes(s.shape, d.shape, c.shape)).copy()
+    for _ in range(100):
+        f = s**4 / r - c * s - d
+        slope = 4.0 * s**3 / r - c
+        step = np.where(slope > 0, f / np.where(slope > 0, slope, 1.0), 0.0)
+        s = np.maximum(s - step, s_min)
+        if not np.any(np.abs(step) > 1e-15 * s):
+            break
+    return s**2
+
+
+def jkr_load_from_indentation(radius, indentation, reduced_modulus, work_of_adhesion):
+    r"""Applied load at a given indentation under displacement control (Paper C Eq 13 and the
+    inverse of Eq 2.26) [N]. At the smallest indentation with contact it is the fixed-grip
+    pull-off -5/6 pi R W12; on the way there it passes the most tensile load, -3/2 pi R W12.
+
+    Parameters
+    ----------
+    radius : array_like
+        Radius of curvature [m], > 0.
+    indentation : array_like
+        Indentation delta [m], >= the fixed-grip pull-off indentation.
+    reduced_modulus : array_like
+        Reduced modulus E* [Pa], > 0.
+    work_of_adhesion : array_like
+        W12 [N/m], >= 0.
+    """
+    a = jkr_contact_radius_from_indentation(radius, indentation, reduced_modulus,
+                                            work_of_adhesion)
+    return jkr_load_from_contact_radius(radius, a, reduced_modulus, work_of_adhesion,
+                                        branch="displacement-controlled")
