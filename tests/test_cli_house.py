@@ -231,3 +231,29 @@ def test_direction_filter_recomputes_the_recording_mean():
     assert "only 'unknown' strokes kept" in kept.warnings
     with pytest.raises(tf.InputError, match="direction = 'up'"):
         strokes_in_direction(an, "up")
+
+
+def test_a_missing_output_folder_is_bad_input_named_by_its_path(tmp_path, capsys):
+    target = tmp_path / "no" / "sub" / "p.png"
+    assert main(["fit", "--laws", "constant", "--plot", str(target)]) == 2
+    err = capsys.readouterr().err
+    assert str(target) in err and ".tmp" not in err
+    assert not (tmp_path / "no").exists()               # no folder tree was created
+    (tmp_path / "isdir").mkdir()
+    assert main(["fit", "--laws", "constant", "--plot", str(tmp_path / "isdir")]) == 2
+    err = capsys.readouterr().err
+    assert str(tmp_path / "isdir") in err and ".tmp" not in err
+
+
+def test_predict_takes_every_law_by_name_with_its_parameters():
+    from tactile_friction.friction import ConstantShear, PressureDependentShear
+
+    for law in (ConstantShear(2e6), PressureDependentShear(1e3, 0.8)):
+        by_name = tf.predict(texture="R5-L50", shear_law=law.name, **law.parameters())
+        by_object = tf.predict(texture="R5-L50", shear_law=law)
+        assert by_name.friction_coefficient == pytest.approx(by_object.friction_coefficient,
+                                                             rel=1e-14)
+    constant = tf.predict(texture="R5-L50", shear_strength=2e6)
+    assert constant.friction_coefficient == pytest.approx(
+        tf.predict(texture="R5-L50", shear_law="constant", shear_strength="2 MPa")
+        .friction_coefficient, rel=1e-14)

@@ -83,15 +83,19 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
         loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0, min_inclusive=True)
     fp = resolve_finger(finger)
 
-    if shear_strength is not None and shear_law is not None:
+    if shear_strength is not None and shear_law not in (None, "constant"):
         raise InputError("give shear_strength (a constant) or shear_law, not both")
     if shear_law is None and shear_parameters:
         raise InputError(f"unexpected arguments: {', '.join(sorted(shear_parameters))} (law "
                          "parameters go with shear_law)")
     tau = None if shear_strength is None else as_si(shear_strength, "shear_strength", "Pa",
                                                     min_inclusive=True)
-    law = shear_law if isinstance(shear_law, ShearLaw) or shear_law is None else \
-        make_shear_law(shear_law, **shear_parameters)
+    if shear_law == "constant":      # the constant law by name: its parameter is shear_strength
+        law, tau = make_shear_law("constant", **({} if tau is None else {"shear_strength": tau}),
+                                  **shear_parameters), None
+    else:
+        law = shear_law if isinstance(shear_law, ShearLaw) or shear_law is None else \
+            make_shear_law(shear_law, **shear_parameters)
     if tau is None and law is None and loss_fraction is not None:
         # the best law was fitted at beta = 0.55: refit the constant at this beta
         cal = default_calibration(float(np.mean(beta)))

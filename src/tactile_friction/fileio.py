@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import errno
 import os
 import tempfile
 from contextlib import contextmanager
@@ -11,8 +12,11 @@ __all__ = ["atomic_path", "write_atomic"]
 
 
 def _temporary_beside(path: Path) -> str:
-    """A new, uniquely named empty file in the directory of ``path`` (created with mode 600)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """A new, uniquely named empty file in the directory of ``path`` (created with mode 600);
+    a missing directory is an error naming ``path`` (outputs never create folder trees)."""
+    if not path.parent.is_dir():
+        raise FileNotFoundError(errno.ENOENT, "the folder of this output does not exist",
+                                str(path))
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     os.close(fd)
     return tmp
@@ -33,13 +37,18 @@ def atomic_path(path):
     Parameters
     ----------
     path : str or os.PathLike
-        Destination; missing parent directories are created.
+        Destination, in an existing directory.
     """
     path = Path(path)
     tmp = _temporary_beside(path)
     try:
         yield Path(tmp)
         _publish(tmp, path)
+    except OSError as exc:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        # name the user's path, not the temporary one
+        raise type(exc)(exc.errno, exc.strerror or str(exc), str(path)) from exc
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
@@ -53,7 +62,7 @@ def write_atomic(path, data: str | bytes) -> Path:
     Parameters
     ----------
     path : str or os.PathLike
-        Destination; missing parent directories are created.
+        Destination, in an existing directory.
     data : str or bytes
         Content; text is written as UTF-8.
 

@@ -120,7 +120,7 @@ def run_analyze(args) -> int:
                "options": {k: v for k, v in vars(aopts).items()}}
     if args.output:
         out = Path(args.output)
-        out.mkdir(parents=True, exist_ok=True)
+        out.mkdir(exist_ok=True)
         from ..measurement.plots import plot_recording
 
         for rec, an in zip(recordings, analyses, strict=True):

@@ -36,7 +36,7 @@ def write_report(output: str | os.PathLike, results: list[CheckResult], *, comma
     from .html import build_html
 
     out = Path(output)
-    out.mkdir(parents=True, exist_ok=True)
+    out.mkdir(exist_ok=True)
     figures = render_all(progress=figures_progress)
     date = _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC")
     html_path = out / "report.html"
