@@ -152,7 +152,7 @@ def test_shear_law_flags_come_from_the_registry():
 def test_shear_law_parameters_are_checked_against_the_law():
     out = run("predict", "--texture", "R5-L50", "--shear-law", "pressure",
               "--intrinsic-shear-strength", "1kPa")
-    assert out.returncode == 2 and "needs pressure_coefficient" in out.stderr
+    assert out.returncode == 2 and "--shear-law pressure needs --pressure-coefficient" in out.stderr
     out = run("predict", "--texture", "R5-L50", "--shear-law", "pressure", "--film-thickness",
               "20nm", "--intrinsic-shear-strength", "1kPa", "--pressure-coefficient", "0.8")
     assert out.returncode == 2 and "--film-thickness is not a parameter" in out.stderr
@@ -207,6 +207,12 @@ def test_fit_data_errors_name_the_line(tmp_path):
     p.write_text("texture,normal_load [N],friction_coefficient\nR5-L20,1,0.5\nR5-L50,1,-0.1\n")
     with pytest.raises(MeasurementFileError, match=r"fit.csv:3: friction_coefficient = -0.1"):
         load_fit_data(p)
+    p.write_text("texture,normal_load [N],friction_coefficient\nR5-L20,1,0.5\nR99,1,0.4\n")
+    with pytest.raises(MeasurementFileError, match=r"fit.csv:3: texture = 'R99' is unknown"):
+        load_fit_data(p)
+    p.write_text("texture,normal_load [N],friction_coefficient\nR5-L20,-1,0.5\n")
+    with pytest.raises(MeasurementFileError, match=r"fit.csv:2: normal_load = -1 N is out of"):
+        load_fit_data(p)
     p.write_text("texture,normal_load,friction_coefficient\nR5-L20,1,0.5\n")
     with pytest.raises(MeasurementFileError, match="'normal_load' has no unit"):
         load_fit_data(p)
@@ -257,3 +263,24 @@ def test_predict_takes_every_law_by_name_with_its_parameters():
     assert constant.friction_coefficient == pytest.approx(
         tf.predict(texture="R5-L50", shear_law="constant", shear_strength="2 MPa")
         .friction_coefficient, rel=1e-14)
+
+
+def test_a_sweep_without_a_swept_axis_and_a_foreign_json_are_bad_input(tmp_path):
+    out = run("sweep", "--tip-radius", "5um", "--spacing", "50um", "--output",
+              str(tmp_path / "s.nc"))
+    assert out.returncode == 2 and "at least one swept axis" in out.stderr
+    (tmp_path / "l.json").write_text("[1, 2]")
+    out = run("fit", str(tmp_path / "l.json"), "--texture", "R5-L20")
+    assert out.returncode == 2 and "not 'tactile analyze --format json' output" in out.stderr
+
+
+def test_unknown_names_in_results_and_writers_are_input_errors(tmp_path):
+    from tactile_friction.calibration import compare_laws
+    from tactile_friction.measurement.io import write_recording
+
+    res = compare_laws(laws=("constant",))
+    with pytest.raises(tf.InputError, match="law = 'pressure' was not fitted"):
+        res.law("pressure")
+    with pytest.raises(tf.InputError, match="force_unit = 'kN' is unknown"):
+        write_recording(tmp_path / "r.csv", [0, 1], [0, 0], [0, 0], [1, 1], force_unit="kN")
+    assert not (tmp_path / "r.csv").exists()

@@ -11,15 +11,30 @@ covered without being named here):
   ``friction``, with their submodules) cites an equation or a source in its *own* docstring:
   ``Eq N``, ``Paper X``, ``Table N``, ``Ch N`` or an author-year reference. The module
   docstring does not count.
+
+The same rules hold for public methods: every method, classmethod, staticmethod and property
+getter defined in the ``__dict__`` of a public class of the package (``cls.__module__`` is the
+module; neither the class nor the method name starts with ``_``, so ``__init__`` and
+``__post_init__`` are not checked):
+
+* one with parameters besides ``self``/``cls`` documents exactly those in its *own* docstring
+  (``inspect.getdoc`` would inherit the base class's; that does not count);
+* one that overrides a documented method of a base class has a docstring of its own;
+* one with parameters in a physics module cites an equation or source in its own docstring.
+  Parameterless methods and property getters are exempt from the citation rule.
+
+A method inherited unchanged is checked once, on the class that defines it.
 """
 
 from __future__ import annotations
 
+import functools
 import importlib
 import inspect
 import pkgutil
 import re
 import types
+from dataclasses import dataclass
 
 import pytest
 
@@ -114,7 +129,15 @@ def parameter_problems(func) -> list[str]:
     doc = inspect.getdoc(func) or ""
     if not doc:
         return ["has no docstring"]
-    sig = inspect.signature(func).parameters
+    return signature_problems(doc, inspect.signature(func).parameters)
+
+
+def signature_problems(doc: str, sig) -> list[str]:
+    """What is wrong with the Parameters section of ``doc`` for the parameters ``sig``.
+
+    ``sig`` maps names to :class:`inspect.Parameter` (a signature's ``parameters``, for a
+    method without ``self``/``cls``).
+    """
     variadic = {n for n, p in sig.items()
                 if p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD)}
     required = [n for n in sig if n not in variadic]
@@ -154,6 +177,108 @@ def citation_problems(func) -> list[str]:
         "docstring"]
 
 
+# -- methods -------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Method:
+    """A public method (or classmethod, staticmethod, property getter) of a package class."""
+
+    owner: type
+    name: str
+    kind: str                   # "method", "classmethod", "staticmethod" or "property"
+    func: types.FunctionType    # the function itself (the getter for a property)
+
+    @property
+    def id(self) -> str:
+        return f"{self.owner.__module__}.{self.owner.__qualname__}.{self.name}"
+
+    @property
+    def doc(self) -> str:
+        """The method's own docstring, dedented ("" if it has none; nothing inherited)."""
+        return inspect.cleandoc(self.func.__doc__) if self.func.__doc__ else ""
+
+    @property
+    def parameters(self) -> dict[str, inspect.Parameter]:
+        """The signature's parameters without the bound ``self``/``cls``."""
+        params = dict(inspect.signature(self.func).parameters)
+        if self.kind != "staticmethod" and params:
+            first = next(iter(params.values()))
+            if first.kind in (first.POSITIONAL_ONLY, first.POSITIONAL_OR_KEYWORD):
+                del params[first.name]
+        return params
+
+
+def _as_function(attr) -> tuple[str, types.FunctionType] | None:
+    """(kind, function) of a class attribute that is a method of some kind, else None."""
+    if isinstance(attr, staticmethod):
+        kind, func = "staticmethod", attr.__func__
+    elif isinstance(attr, classmethod):
+        kind, func = "classmethod", attr.__func__
+    elif isinstance(attr, property):
+        kind, func = "property", attr.fget
+    elif isinstance(attr, functools.cached_property):
+        kind, func = "property", attr.func
+    else:
+        kind, func = "method", attr
+    return (kind, func) if inspect.isfunction(func) else None
+
+
+def module_classes(mod: types.ModuleType):
+    """Public classes defined in ``mod`` (not imported into it)."""
+    for name, obj in sorted(vars(mod).items()):
+        if (not name.startswith("_") and inspect.isclass(obj)
+                and obj.__module__ == mod.__name__ and not obj.__name__.startswith("_")):
+            yield obj
+
+
+def class_methods(cls: type):
+    """Public methods defined in ``cls``'s own ``__dict__`` (inherited ones are not)."""
+    for name, attr in vars(cls).items():
+        if name.startswith("_"):
+            continue
+        found = _as_function(attr)
+        if found is not None:
+            yield Method(cls, name, *found)
+
+
+def public_methods(physics_only: bool = False, with_parameters: bool = False):
+    seen = set()
+    for mod in MODULES:
+        if physics_only and not is_physics_module(mod.__name__):
+            continue
+        for cls in module_classes(mod):
+            if cls in seen:
+                continue
+            seen.add(cls)
+            for method in class_methods(cls):
+                if with_parameters and not method.parameters:
+                    continue
+                yield pytest.param(method, id=method.id)
+
+
+def overridden_documented(method: Method) -> str | None:
+    """``Base.name`` of the documented base-class attribute ``method`` overrides, if any."""
+    for base in method.owner.__mro__[1:]:
+        if method.name in vars(base):
+            found = _as_function(vars(base)[method.name])
+            if found is not None and found[1].__doc__:
+                return f"{base.__qualname__}.{method.name}"
+    return None
+
+
+def method_parameter_problems(method: Method) -> list[str]:
+    """What is wrong with ``method``'s own docstring and its Parameters section."""
+    problems = []
+    if not method.doc and (base := overridden_documented(method)):
+        problems.append(f"overrides {base} without a docstring of its own")
+    params = method.parameters
+    if not method.doc:
+        if params:
+            problems.append(f"has no docstring (parameters: {', '.join(params)})")
+        return problems
+    return problems + signature_problems(method.doc, params)
+
+
 # -- the package ---------------------------------------------------------------------------------
 
 def test_every_module_imports():
@@ -177,6 +302,40 @@ def test_docstring_parameters_match_signature(func):
 def test_physics_functions_cite_an_equation(func):
     problems = citation_problems(func)
     assert not problems, f"{func.__module__}.{func.__qualname__}: " + "; ".join(problems)
+
+
+METHODS = list(public_methods())
+PHYSICS_METHODS = list(public_methods(physics_only=True, with_parameters=True))
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_method_docstring_parameters_match_signature(method):
+    problems = method_parameter_problems(method)
+    assert not problems, f"{method.id}: " + "; ".join(problems)
+
+
+@pytest.mark.parametrize("method", PHYSICS_METHODS)
+def test_physics_methods_cite_an_equation(method):
+    problems = citation_problems(method.func)
+    assert not problems, f"{method.id}: " + "; ".join(problems)
+
+
+def test_the_method_walk_finds_the_physics_methods_once():
+    ids = [p.id for p in METHODS]
+    assert len(ids) == len(set(ids))
+    for expected in ("tactile_friction.friction.ShearLaw.evaluate",
+                     "tactile_friction.friction.ConstantShear.evaluate",
+                     "tactile_friction.friction.ShearLaw.fitted_parameters",
+                     "tactile_friction.skin.skin.LayeredSkin.effective_modulus",
+                     "tactile_friction.bodies.finger.Fingerpad.apparent_contact_area",
+                     "tactile_friction.bodies.finger.Fingerpad.modulus_exponent"):
+        assert expected in ids, expected
+    # ConstantShear inherits parameters() unchanged: checked once, on ShearLaw
+    assert "tactile_friction.friction.ConstantShear.parameters" not in ids
+    physics = {p.id for p in PHYSICS_METHODS}
+    assert "tactile_friction.skin.powerlaw.PowerLaw.contact_area" in physics
+    assert "tactile_friction.bodies.finger.Fingerpad.modulus_exponent" not in physics  # property
+    assert "tactile_friction.calibration.FitData.subset" not in physics  # not a physics module
 
 
 # -- the checks themselves -----------------------------------------------------------------------
@@ -278,3 +437,103 @@ def test_physics_modules_are_matched_by_package():
     assert is_physics_module(f"{PACKAGE}.models")
     assert not is_physics_module(f"{PACKAGE}.frictional")
     assert not is_physics_module(f"{PACKAGE}.calibration")
+
+
+# -- the method checks themselves ------------------------------------------------------------------
+
+_DOCUMENTED = ('"""Contact area, Eq 3.2.\n\n        Parameters\n        ----------\n'
+               '        normal_load : float\n            F [N].\n        """')
+
+
+def _methods(source: str, class_name: str = "Pad") -> dict[str, Method]:
+    mod = _module_with(source)
+    (cls,) = [c for c in module_classes(mod) if c.__name__ == class_name]
+    return {m.name: m for m in class_methods(cls)}
+
+
+def test_an_undocumented_method_is_rejected():
+    methods = _methods("class Pad:\n    def area(self, normal_load):\n        pass\n")
+    assert method_parameter_problems(methods["area"]) == [
+        "has no docstring (parameters: normal_load)"]
+
+
+def test_a_method_without_a_parameters_section_is_rejected():
+    methods = _methods('class Pad:\n    def area(self, normal_load, radius=1.0):\n'
+                       '        """Contact area, Eq 3.2."""\n')
+    assert method_parameter_problems(methods["area"]) == [
+        "no Parameters section (parameters: normal_load, radius)"]
+
+
+def test_a_method_documenting_the_wrong_parameters_is_rejected():
+    methods = _methods(f"class Pad:\n    def area(self, load):\n        {_DOCUMENTED}\n")
+    assert method_parameter_problems(methods["area"]) == [
+        "documents 'normal_load', not in its signature", "does not document load"]
+
+
+def test_documented_methods_of_every_kind_pass_and_self_and_cls_are_not_parameters():
+    methods = _methods(
+        "class Pad:\n"
+        f"    def area(self, normal_load):\n        {_DOCUMENTED}\n"
+        f"    @classmethod\n    def build(cls, normal_load):\n        {_DOCUMENTED}\n"
+        f"    @staticmethod\n    def law(normal_load):\n        {_DOCUMENTED}\n"
+        "    @property\n    def exponent(self):\n        return 2.56\n"
+        "    def as_json(self):\n        return {}\n")
+    assert {n: m.kind for n, m in methods.items()} == {
+        "area": "method", "build": "classmethod", "law": "staticmethod",
+        "exponent": "property", "as_json": "method"}
+    for m in methods.values():
+        assert method_parameter_problems(m) == [], m.name
+    assert list(methods["law"].parameters) == ["normal_load"]
+
+
+def test_a_staticmethod_documents_its_first_parameter_too():
+    methods = _methods('class Pad:\n    @staticmethod\n    def law(radius, normal_load):\n'
+                       f'        {_DOCUMENTED}\n')
+    assert method_parameter_problems(methods["law"]) == ["does not document radius"]
+
+
+def test_private_dunder_and_inherited_methods_and_imported_classes_are_not_collected():
+    source = ("from collections import OrderedDict\n"
+              f"class Base:\n    def area(self, normal_load):\n        {_DOCUMENTED}\n"
+              "    def __init__(self, x):\n        pass\n"
+              "    def _helper(self, x):\n        pass\n"
+              "class Pad(Base):\n    def __post_init__(self, y):\n        pass\n"
+              "class _Private:\n    def area(self, x):\n        pass\n")
+    mod = _module_with(source)
+    assert [c.__name__ for c in module_classes(mod)] == ["Base", "Pad"]
+    assert list(_methods(source, "Base")) == ["area"]
+    assert list(_methods(source, "Pad")) == []
+
+
+def test_an_override_needs_a_docstring_of_its_own():
+    source = (f"class Law:\n    def evaluate(self, normal_load):\n        {_DOCUMENTED}\n"
+              "class Constant(Law):\n    def evaluate(self, normal_load):\n        return 1.0\n"
+              "    @property\n    def name(self):\n        return 'c'\n"
+              "class Named(Law):\n    @property\n    def name(self):\n"
+              "        '''The name.'''\n        return 'n'\n"
+              "class Renamed(Named):\n    @property\n    def name(self):\n        return 'r'\n")
+    override = _methods(source, "Constant")["evaluate"]
+    assert override.doc == ""  # its own, although inspect.getdoc would inherit Law's
+    assert method_parameter_problems(override) == [
+        "overrides Law.evaluate without a docstring of its own",
+        "has no docstring (parameters: normal_load)"]
+    assert method_parameter_problems(_methods(source, "Constant")["name"]) == []
+    assert method_parameter_problems(_methods(source, "Renamed")["name"]) == [
+        "overrides Named.name without a docstring of its own"]
+
+
+def test_a_method_citation_only_in_the_class_docstring_is_rejected():
+    methods = _methods('class Pad:\n    """Fingerpad, Eq 3.2 (Paper C)."""\n'
+                       '    def area(self, normal_load):\n        """Contact area.\n\n'
+                       '        Parameters\n        ----------\n        normal_load : float\n'
+                       '            F [N].\n        """\n')
+    assert method_parameter_problems(methods["area"]) == []
+    assert citation_problems(methods["area"].func)
+    cited = _methods(f"class Pad:\n    def area(self, normal_load):\n        {_DOCUMENTED}\n")
+    assert citation_problems(cited["area"].func) == []
+
+
+def test_method_ids_read_module_class_method():
+    (param,) = [p for p in METHODS if p.id.endswith(".LayeredSkin.effective_modulus")]
+    assert param.id == "tactile_friction.skin.skin.LayeredSkin.effective_modulus"
+    assert param.values[0].owner.__name__ == "LayeredSkin"

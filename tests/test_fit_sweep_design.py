@@ -147,6 +147,9 @@ def test_monte_carlo_reproducible_and_bands():
     s2 = sweep({"tip_radius": [5e-6, 10e-6], "spacing": [20e-6]}, {"normal_load": 1.0},
                samples=50, seed=7)
     np.testing.assert_array_equal(s1["friction_coefficient_p95"], s2["friction_coefficient_p95"])
+    # one name for the band's median in sweep, variability and predict
+    band = prediction_band([5e-6, 10e-6], 20e-6, 1.0, samples=50, seed=7)
+    np.testing.assert_allclose(s1["friction_coefficient_median"].values.ravel(), band.median)
     draws = sample_inputs(1000, seed=0)
     assert 0.016 <= draws["work_of_adhesion"].min() and draws["work_of_adhesion"].max() <= 0.028
     with pytest.raises(InputError):
@@ -194,6 +197,7 @@ def test_cli_fit_sweep_design_json(tmp_path):
     g = json.loads(run("design", "--target", "0.45", "--tolerance", "0.03", "--samples", "50",
                        "--top", "3", "--format", "json").stdout)
     assert len(g["designs"]) == 3
+    assert g["inputs"]["normal_load"] == pytest.approx(1.0)      # SI, not the flag's text
     bad = run("sweep", "--spacing", "10um:200um:4", "--output", str(tmp_path / "x.nc"))
     assert bad.returncode == 2 and "--tip-radius is required" in bad.stderr
     p = json.loads(run("predict", "--texture", "R5-L20", "--samples", "100", "--seed", "3",

@@ -164,7 +164,7 @@ def _finger(**kw):
 def _ball(**kw):
     base = {"tip_radius": 5e-6, "spacing": 50e-6, "normal_load": 0.1, "ball_radius": 3e-3,
             "work_of_adhesion": 0.06, "shear_strength": 2.5e8, "loss_fraction": 0.3,
-            "reduced_modulus_value": 1.6e9}
+            "reduced_modulus": 1.6e9}
     base.update(kw)
     return ball_on_texture(base.pop("tip_radius"), base.pop("spacing"),
                            base.pop("normal_load"), **base)
@@ -184,7 +184,7 @@ CHAINS = [
     *[(_ball, name, value, True) for name, value in (
         ("tip_radius", 5e-6), ("spacing", 50e-6), ("normal_load", 0.1), ("ball_radius", 3e-3),
         ("work_of_adhesion", 0.06), ("shear_strength", 2.5e8), ("loss_fraction", 0.3),
-        ("reduced_modulus_value", 1.6e9))],
+        ("reduced_modulus", 1.6e9))],
     (_probe, "normal_load", 0.5, False),
     (_named("probe_thesis_laws", lambda **kw: _probe(laws="thesis", **kw)), "normal_load", 0.5,
      True),

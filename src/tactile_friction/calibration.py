@@ -72,7 +72,13 @@ class FitData:
         return self.friction_coefficient.size
 
     def subset(self, keep) -> FitData:
-        """The points selected by a boolean mask or an index array."""
+        """The points selected by a boolean mask or an index array.
+
+        Parameters
+        ----------
+        keep : array_like of bool or int
+            A boolean mask with one entry per point, or the indices of the points to keep.
+        """
         keep = np.asarray(keep)
         idx = np.flatnonzero(keep) if keep.dtype == bool else keep
         return FitData(self.tip_radius[idx], self.spacing[idx], self.normal_load[idx],
@@ -133,17 +139,27 @@ def _analyze_json_data(p: Path, texture: str | None, skin: str) -> FitData:
         doc = json.loads(p.read_text(encoding="utf-8"))
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise InputError(f"data = {str(p)!r} is not valid JSON: {exc}") from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("files", []), list):
+        raise InputError(f"data = {str(p)!r} is not 'tactile analyze --format json' output "
+                         "(expected an object with a 'files' list)")
     if texture is None:
         raise InputError("analyze output has no texture geometry: give --texture NAME")
-    files = [f for f in doc.get("files", []) if f.get("friction_coefficient") is not None]
+    files = [f for f in doc.get("files", []) if isinstance(f, dict)
+             and f.get("friction_coefficient") is not None]
     if not files:
         raise InputError(f"data = {str(p)!r}: no files with a coefficient of friction")
-    loads = [float(np.mean([s["normal_load"] for s in f["strokes"]])) for f in files]
-    data = _fit_data([texture] * len(files), loads, [skin] * len(files),
-                     [float(f["friction_coefficient"]) for f in files],
+    try:
+        loads = [float(np.mean([s["normal_load"] for s in f["strokes"]])) for f in files]
+        mus = [float(f["friction_coefficient"]) for f in files]
+        paths = tuple(str(f["path"]) for f in files)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise InputError(f"data = {str(p)!r}: a file entry lacks {exc} (expected the keys of "
+                         "'tactile analyze --format json': path, strokes with normal_load, "
+                         "friction_coefficient)") from None
+    data = _fit_data([texture] * len(files), loads, [skin] * len(files), mus,
                      [f"tactile analyze: {p.name}"] * len(files))
     return FitData(data.tip_radius, data.spacing, data.normal_load, data.skin,
-                   data.friction_coefficient, tuple(f["path"] for f in files), data.sources)
+                   data.friction_coefficient, paths, data.sources)
 
 
 def load_fit_data(path, *, texture: str | None = None, skin: str = "normal") -> FitData:
@@ -184,6 +200,10 @@ def load_fit_data(path, *, texture: str | None = None, skin: str = "normal") -> 
     geometry = []
     for k in range(n):
         if names[k]:
+            try:
+                texture_preset(str(names[k]))
+            except InputError as exc:
+                raise MeasurementFileError(p, int(lines[k]), str(exc)) from None
             geometry.append(str(names[k]))
             continue
         rk = values["tip_radius"][k] if values["tip_radius"] is not None else np.nan
@@ -192,16 +212,14 @@ def load_fit_data(path, *, texture: str | None = None, skin: str = "normal") -> 
             raise MeasurementFileError(p, int(lines[k]), "give a texture or both tip_radius "
                                        "and spacing")
         geometry.append((rk, sk))
+    for key, unit in (("normal_load", " N"), ("friction_coefficient", "")):
+        bad = np.flatnonzero(~(np.isfinite(values[key]) & (values[key] > 0)))
+        if bad.size:
+            raise MeasurementFileError(p, int(lines[bad[0]]), f"{key} = {values[key][bad[0]]:g}"
+                                       f"{unit} is out of range: expected > 0 (finite)")
     mu = values["friction_coefficient"]
-    bad = np.flatnonzero(~(mu > 0))
-    if bad.size:
-        raise MeasurementFileError(p, int(lines[bad[0]]), f"friction_coefficient = "
-                                   f"{mu[bad[0]]:g} is out of range: expected > 0")
     skins = [s or skin for s in values["skin"]] if values["skin"] is not None else [skin] * n
-    try:
-        return _fit_data(geometry, values["normal_load"], skins, mu, [str(p)] * n)
-    except InputError as exc:
-        raise MeasurementFileError(p, None, str(exc)) from None
+    return _fit_data(geometry, values["normal_load"], skins, mu, [str(p)] * n)
 
 
 # -- fitting ------------------------------------------------------------------------------------
@@ -248,8 +266,18 @@ class FitResult:
     options: dict = field(default_factory=dict)
 
     def law(self, name: str) -> LawFit:
-        """The fit of the law ``name``."""
-        return next(lf for lf in self.laws if lf.name == name)
+        """The fit of the law ``name``.
+
+        Parameters
+        ----------
+        name : str
+            Name of a fitted law, a key of :data:`tactile_friction.friction.SHEAR_LAWS`.
+        """
+        for lf in self.laws:
+            if lf.name == name:
+                return lf
+        raise InputError(f"law = {name!r} was not fitted: expected one of "
+                         f"{', '.join(lf.name for lf in self.laws)}")
 
 
 @dataclass(frozen=True)

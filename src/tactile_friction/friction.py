@@ -231,7 +231,23 @@ class ShearLaw:
                                                          min_inclusive=p.min_inclusive)))
 
     def evaluate(self, real_contact_area, normal_load):  # pragma: no cover - interface
-        """Shear strength [Pa] at the given real contact area [m^2] and load [N]."""
+        """Shear strength tau [Pa] of the adhesion term F = tau A_real (Eq 2.3, Paper A Eq 10).
+
+        Subclasses give tau as constant (Ch 4.2), pressure dependent (Paper A Eq 12) or from a
+        sheared lipid film (Paper A Eq 11).
+
+        Parameters
+        ----------
+        real_contact_area : array_like
+            Real contact area A_real [m^2], >= 0.
+        normal_load : array_like
+            Normal load F [N] over that area, >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            tau [Pa], broadcast over ``real_contact_area`` and ``normal_load``.
+        """
         raise NotImplementedError
 
     def parameters(self) -> dict[str, float]:
@@ -266,6 +282,15 @@ class ConstantShear(ShearLaw):
                                2e6, 0.0, 1e9),)
 
     def evaluate(self, real_contact_area, normal_load):
+        """The constant tau of Eq 2.3 / 3.9 [Pa], as fitted in Ch 4.2, whatever the area and load.
+
+        Parameters
+        ----------
+        real_contact_area : array_like
+            Real contact area [m^2]; sets only the shape of the result.
+        normal_load : array_like
+            Normal load [N]; sets only the shape of the result.
+        """
         return _full(self.shear_strength, real_contact_area, normal_load)
 
 
@@ -282,6 +307,16 @@ class PressureDependentShear(ShearLaw):
                                0.1, 0.0, 10.0))
 
     def evaluate(self, real_contact_area, normal_load):
+        """tau = tau_0 + alpha p [Pa] with p = F / A_real (Paper A Eq 12).
+
+        Parameters
+        ----------
+        real_contact_area : array_like
+            Real contact area A_real [m^2], > 0 where the load is positive (a zero area under
+            load gives an infinite pressure, rejected with :class:`InputError`; 0/0 gives NaN).
+        normal_load : array_like
+            Normal load F [N] carried by that area, >= 0.
+        """
         with np.errstate(divide="ignore", invalid="ignore"):
             p = np.asarray(normal_load, dtype=float) / np.asarray(real_contact_area, dtype=float)
         return pressure_dependent_shear_strength(self.intrinsic_shear_strength,
@@ -309,6 +344,15 @@ class ViscousFilmShear(ShearLaw):
                                1e-3, min_inclusive=False))
 
     def evaluate(self, real_contact_area, normal_load):
+        """tau = eta v / t [Pa] of the lipid film (Paper A Eq 11), whatever the area and load.
+
+        Parameters
+        ----------
+        real_contact_area : array_like
+            Real contact area [m^2]; sets only the shape of the result.
+        normal_load : array_like
+            Normal load [N]; sets only the shape of the result.
+        """
         tau = viscous_shear_strength(self.viscosity, self.sliding_velocity, self.film_thickness)
         return _full(tau, real_contact_area, normal_load)
 

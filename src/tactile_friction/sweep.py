@@ -86,7 +86,7 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed):
                                loss_fraction=v.get("loss_fraction", DEFAULT_LOSS_FRACTION),
                                finger=finger)
         out["friction_coefficient_p05"] = np.broadcast_to(band.p05, (n,)).copy()
-        out["friction_coefficient_p50"] = np.broadcast_to(band.median, (n,)).copy()
+        out["friction_coefficient_median"] = np.broadcast_to(band.median, (n,)).copy()
         out["friction_coefficient_p95"] = np.broadcast_to(band.p95, (n,)).copy()
     return start, stop, out
 
@@ -132,6 +132,9 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
     for need in ("tip_radius", "spacing", "normal_load"):
         if need not in axes and need not in fixed:
             raise InputError(f"{need} must be swept or fixed")
+    if not axes:
+        raise InputError("a sweep needs at least one swept axis (a range START:STOP:COUNT or a "
+                         "list a,b); for a single point use predict")
     if chunk_points < 1:
         raise InputError(f"chunk_points = {chunk_points} is out of range: expected >= 1")
     axes = {k: (np.asarray(v) if k == "skin" else np.asarray(v, dtype=float)) for k, v in

@@ -82,7 +82,7 @@ LIMITS: dict[str, Limit] = {limit.key: limit for limit in (
 #: each has its own bit (from 2^16 on, in this order) so that the warning names it. Append
 #: new names at the end: the bits of the existing ones must not move.
 CHAIN_INPUTS = ("tip_radius", "spacing", "normal_load", "work_of_adhesion", "shear_strength",
-                "loss_fraction", "ball_radius", "reduced_modulus_value")
+                "loss_fraction", "ball_radius", "reduced_modulus")
 _FIRST_INPUT_BIT = 16
 LIMITS.update({f"non_finite_{name}": Limit(
     1 << (_FIRST_INPUT_BIT + i), f"non_finite_{name}", name, "finite", 0.0, "invalid",

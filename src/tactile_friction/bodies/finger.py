@@ -108,20 +108,44 @@ class Fingerpad:
         return PowerLaw(self.micro_coefficient, self.micro_exponent, source=self.source)
 
     def apparent_contact_area(self, normal_load):
-        r"""A0 = pi K0^2 F^(2/(3+alpha)), Eq 3.2 [m^2]."""
+        r"""A0 = pi K0^2 F^(2/(3+alpha)), Eq 3.2 (K0 of Eq 3.3) [m^2].
+
+        Parameters
+        ----------
+        normal_load : array_like
+            Normal load F [N], >= 0.
+        """
         f = np.asarray(normal_load, dtype=float)
         return np.pi * self.area_constant**2 * f ** (2.0 / (3.0 + self.modulus_exponent))
 
     def apparent_contact_radius(self, normal_load):
-        """a0 = K0 F^(1/(3+alpha)) [m]."""
+        """a0 = K0 F^(1/(3+alpha)) [m], the radius of the circle of area A0 of Eq 3.2.
+
+        Parameters
+        ----------
+        normal_load : array_like
+            Normal load F [N], >= 0.
+        """
         return np.sqrt(self.apparent_contact_area(normal_load) / np.pi)
 
     def ridge_contact_area(self, normal_load):
-        r"""A1 = 2 pi eta a1 K0^2 F^(2/(3+alpha)), Eq 3.5 [m^2]."""
+        r"""A1 = 2 pi eta a1 K0^2 F^(2/(3+alpha)), Eq 3.5 [m^2].
+
+        Parameters
+        ----------
+        normal_load : array_like
+            Normal load F [N], >= 0.
+        """
         return self.ridge_area_ratio * self.apparent_contact_area(normal_load)
 
     def modulus_at_load(self, normal_load):
-        """E*_0 = C0 a0^alpha at the apparent contact radius for ``normal_load`` [Pa]."""
+        """E*_0 = C0 a0^alpha (Eq 3.1) at the apparent contact radius a0 (Eq 3.2) [Pa].
+
+        Parameters
+        ----------
+        normal_load : array_like
+            Normal load F [N], >= 0.
+        """
         return self.macro_coefficient * self.apparent_contact_radius(normal_load) ** \
             self.modulus_exponent
 

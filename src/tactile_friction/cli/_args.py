@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from ..friction import SHEAR_LAWS
@@ -156,5 +158,11 @@ def law_parameters(args) -> dict:
     if foreign:
         raise InputError(f"{', '.join(_flag(k) for k in foreign)} is not a parameter of the "
                          f"{args.shear_law!r} law (it takes {', '.join(_flag(k) for k in own)})")
+    cls = SHEAR_LAWS[args.shear_law]
+    missing = [p.name for p in cls.PARAMETERS if p.name not in given and p.name != "shear_strength"
+               and cls.__dataclass_fields__[p.name].default is dataclasses.MISSING]
+    if missing:
+        raise InputError(f"--shear-law {args.shear_law} needs "
+                         f"{', '.join(_flag(k) for k in missing)}")
     return {k: as_si(text, _flag(k), p.unit, min_inclusive=p.min_inclusive)
             for k, (p, text) in given.items()}

@@ -9,7 +9,7 @@ import numpy as np
 
 from ..units import InputError
 from ._args import add_finger, add_format, axis_values, quantity
-from ._output import emit_json, provenance, write_file
+from ._output import emit_json, format_quantity, provenance, write_file
 
 __all__ = ["add_parsers", "run_design", "run_fit", "run_sweep", "run_variability"]
 
@@ -167,14 +167,15 @@ def run_design(args) -> int:
     from ..design import design_textures
 
     target = _design_target(args)
+    normal_load = float(quantity(args.load, "--load", "N"))
     designs = design_textures(
-        target, tolerance=args.tolerance, normal_load=float(quantity(args.load, "--load", "N")),
+        target, tolerance=args.tolerance, normal_load=normal_load,
         skin=args.skin, tip_radius_range=_bounds(args.tip_radius, "--tip-radius"),
         spacing_range=_bounds(args.spacing, "--spacing"),
         asperity_height_range=_bounds(args.asperity_height, "--asperity-height"),
         grid=args.grid, samples=args.samples, seed=args.seed, top=args.top, finger=args.finger)
     payload = {"designs": [vars(d) for d in designs], "target": target,
-               "inputs": {"load": args.load, "skin": args.skin, "samples": args.samples,
+               "inputs": {"normal_load": normal_load, "skin": args.skin, "samples": args.samples,
                           "seed": args.seed}}
     if args.format == "json":
         emit_json(payload, args.argv)
@@ -186,7 +187,7 @@ def run_design(args) -> int:
     lo, hi = target if isinstance(target, tuple) else (target - args.tolerance,
                                                        target + args.tolerance)
     print(f"tactile design: {len(designs)} textures for mu in {lo:.3f}-{hi:.3f} at "
-          f"{args.load}, {args.skin} skin (most robust first)")
+          f"{format_quantity(normal_load, 'N')}, {args.skin} skin (most robust first)")
     print(f"  {'R [um]':>7} {'spacing [um]':>12} {'h/saddle [um]':>13} {'mu':>6} "
           f"{'P(in target)':>12} {'5-95% band':>13} {'cleaned/normal/hydrated':>24} {'adh':>5}")
     for d in designs:

@@ -33,19 +33,16 @@ def _predict_inputs(args) -> dict:
     kwargs = {"tip_radius": quantity_or_none(args.tip_radius, "--tip-radius", "m"),
               "spacing": quantity_or_none(args.spacing, "--spacing", "m")}
     kwargs = {k: v for k, v in kwargs.items() if v is not None}
-    law, shear_strength = args.shear_law, args.shear_strength
-    if law == "constant":
-        if shear_strength is None:
-            raise InputError("--shear-law constant needs --shear-strength, e.g. 2MPa")
-        law = None
-    elif law is not None and shear_strength is not None:
-        raise InputError(f"--shear-strength is the constant law; give it or --shear-law {law}, "
-                         "not both")
+    if args.shear_law == "constant" and args.shear_strength is None:
+        raise InputError("--shear-law constant needs --shear-strength, e.g. 2MPa")
+    if args.shear_law not in (None, "constant") and args.shear_strength is not None:
+        raise InputError(f"--shear-strength is the constant law; give it or --shear-law "
+                         f"{args.shear_law}, not both")
     return dict(kwargs, normal_load=quantity(args.load, "--load", "N"), texture=args.texture,
-                skin=args.skin, shear_law=law,
+                skin=args.skin, shear_law=args.shear_law,
                 work_of_adhesion=quantity_or_none(args.work_of_adhesion, "--work-of-adhesion",
                                                   "N/m", min_inclusive=True),
-                shear_strength=quantity_or_none(shear_strength, "--shear-strength", "Pa",
+                shear_strength=quantity_or_none(args.shear_strength, "--shear-strength", "Pa",
                                                 min_inclusive=True),
                 loss_fraction=quantity_or_none(args.loss_fraction, "--loss-fraction", "",
                                                minimum=0.0, maximum=1.0, min_inclusive=True),

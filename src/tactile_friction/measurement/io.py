@@ -361,7 +361,10 @@ def write_recording(path, time, fx, fy, fz, *, position=None, force_unit: str = 
     """
     from ..fileio import write_atomic
 
-    scale = {"N": 1.0, "mN": 1e3}[force_unit]
+    scales = {"N": 1.0, "mN": 1e3}
+    if force_unit not in scales:
+        raise InputError(f"force_unit = {force_unit!r} is unknown: expected N or mN")
+    scale = scales[force_unit]
     cols = [np.asarray(time, float), np.asarray(fx, float) * scale,
             np.asarray(fy, float) * scale, np.asarray(fz, float) * scale]
     header = f"time [s],Fx [{force_unit}],Fy [{force_unit}],Fz [{force_unit}]"

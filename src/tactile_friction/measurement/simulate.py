@@ -52,7 +52,22 @@ class SimulatedRecording:
     towards: str                   # the sensor axis the finger moves along towards the body
 
     def write_csv(self, path, *, force_unit: str = "N", with_position: bool = False):
-        """Write the recording as a canonical CSV (whole or not at all)."""
+        """Write the recording as a canonical CSV (whole or not at all).
+
+        Parameters
+        ----------
+        path : str or Path
+            Destination file.
+        force_unit : str
+            Unit the forces are written in: ``N`` or ``mN``.
+        with_position : bool
+            Whether to add the sliding position column (in mm).
+
+        Returns
+        -------
+        Path
+            The file written (see :func:`tactile_friction.measurement.io.write_recording`).
+        """
         from .io import write_recording
 
         return write_recording(path, self.time, self.fx, self.fy, self.fz,

@@ -11,7 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..contact.hertz import hertz_contact_radius, reduced_modulus
+from ..contact.hertz import hertz_contact_radius
+from ..contact.hertz import reduced_modulus as combined_reduced_modulus
 from ..contact.jkr import apparent_load, pull_off_force
 from ..data import read_table
 from ..results import ResultMixin, quantity_field
@@ -100,7 +101,7 @@ class BallTextureResult(ResultMixin):
 
 def ball_on_texture(tip_radius, spacing, normal_load=None, *, ball_radius=None,
                     work_of_adhesion=None, shear_strength=0.0, loss_fraction=0.0,
-                    reduced_modulus_value=None) -> BallTextureResult:
+                    reduced_modulus=None) -> BallTextureResult:
     """PP ball on a texture, Paper C Eq 7-16 (defaults: Table 1).
 
     Inputs broadcast together. A NaN element of an input gives NaN results in that element
@@ -121,7 +122,7 @@ def ball_on_texture(tip_radius, spacing, normal_load=None, *, ball_radius=None,
         tau [Pa] for the adhesion term (Paper C quotes 250-300 MPa); 0 by default.
     loss_fraction : array_like
         beta [-] for the deformation term; 0 by default.
-    reduced_modulus_value : float, optional
+    reduced_modulus : float, optional
         E* [Pa]; from Table 1 (steel on PP) by default.
     """
     normal_load = BALL_ON_DISK["normal_load"] if normal_load is None else normal_load
@@ -131,11 +132,11 @@ def ball_on_texture(tip_radius, spacing, normal_load=None, *, ball_radius=None,
     r = check_array(tip_radius, "tip_radius", "m")
     lam = check_array(spacing, "spacing", "m")
     f = check_array(normal_load, "normal_load", "N")
-    if reduced_modulus_value is None:
-        e = reduced_modulus(BALL_ON_DISK["steel_modulus"], BALL_ON_DISK["steel_poisson"],
+    if reduced_modulus is None:
+        e = combined_reduced_modulus(BALL_ON_DISK["steel_modulus"], BALL_ON_DISK["steel_poisson"],
                             BALL_ON_DISK["ball_modulus"], BALL_ON_DISK["ball_poisson"])
     else:
-        e = check_array(reduced_modulus_value, "reduced_modulus_value", "Pa")
+        e = check_array(reduced_modulus, "reduced_modulus", "Pa")
     a0 = hertz_contact_radius(ball_radius, f, e)                 # Eq 4
     area0 = np.pi * a0**2
     n = area0 / lam**2                                           # Eq 7
@@ -153,7 +154,7 @@ def ball_on_texture(tip_radius, spacing, normal_load=None, *, ball_radius=None,
     mu_def = 0.1875 * beta * rel
     flags = flag_non_finite(tip_radius=r, spacing=lam, normal_load=f,
                             work_of_adhesion=work_of_adhesion, ball_radius=ball_radius,
-                            reduced_modulus_value=e, shear_strength=tau, loss_fraction=beta)
+                            reduced_modulus=e, shear_strength=tau, loss_fraction=beta)
     flags |= flag("contact_ratio", ratio >= LIMITS["contact_ratio"].value)
     flags |= flag("relative_indentation", rel >= LIMITS["relative_indentation"].value)
     flags |= flag("hertz_accuracy", delta_i / r > LIMITS["hertz_accuracy"].value)

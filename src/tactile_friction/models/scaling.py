@@ -31,7 +31,7 @@ ADHESION_PREFACTOR = np.pi * 0.75 ** (2 / 3)
 DEFORMATION_PREFACTOR = 3 / 16 * 0.75 ** (1 / 3)
 
 
-def scaling_coefficients(shear_strength, loss_fraction, modulus, apparent_contact_area,
+def scaling_coefficients(shear_strength, loss_fraction, reduced_modulus, apparent_contact_area,
                          normal_load, *, with_prefactors: bool = False):
     r"""C_adh and C_def of Paper D Eq 6 [-].
 
@@ -45,7 +45,7 @@ def scaling_coefficients(shear_strength, loss_fraction, modulus, apparent_contac
         tau [Pa], >= 0.
     loss_fraction : array_like
         beta [-], in [0, 1].
-    modulus : array_like
+    reduced_modulus : array_like
         E* [Pa], > 0.
     apparent_contact_area : array_like
         A0 [m^2], > 0.
@@ -63,7 +63,7 @@ def scaling_coefficients(shear_strength, loss_fraction, modulus, apparent_contac
     tau = check_array(shear_strength, "shear_strength", "Pa", min_inclusive=True)
     beta = check_array(loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0,
                        min_inclusive=True)
-    e = check_array(modulus, "modulus", "Pa")
+    e = check_array(reduced_modulus, "reduced_modulus", "Pa")
     a0 = check_array(apparent_contact_area, "apparent_contact_area", "m^2")
     f = check_array(normal_load, "normal_load", "N")
     c_adh = tau * e ** (-2 / 3) * (a0 / f) ** (1 / 3)
@@ -100,7 +100,8 @@ def texture_friction_scaling(radius_over_spacing, deformation_coefficient,
     return mu_def + mu_adh, mu_def, mu_adh
 
 
-def asperity_contact_radius(tip_radius, spacing, normal_load, apparent_contact_area, modulus):
+def asperity_contact_radius(tip_radius, spacing, normal_load, apparent_contact_area,
+                            reduced_modulus):
     r"""Hertz contact radius of one asperity, Paper D Eq 7 with Eq 2-3 [m].
 
     :math:`a = (3F_{n,i}R/(4E^*))^{1/3}` with :math:`F_{n,i} = F_n\lambda^2/A_0`.
@@ -115,14 +116,14 @@ def asperity_contact_radius(tip_radius, spacing, normal_load, apparent_contact_a
         F_n [N], >= 0.
     apparent_contact_area : array_like
         A0 [m^2], > 0.
-    modulus : array_like
+    reduced_modulus : array_like
         E* [Pa], > 0.
     """
     r = check_array(tip_radius, "tip_radius", "m")
     lam = check_array(spacing, "spacing", "m")
     f = check_array(normal_load, "normal_load", "N", min_inclusive=True)
     a0 = check_array(apparent_contact_area, "apparent_contact_area", "m^2")
-    e = check_array(modulus, "modulus", "Pa")
+    e = check_array(reduced_modulus, "reduced_modulus", "Pa")
     return np.cbrt(0.75 * f * lam**2 / a0 * r / e)
 
 

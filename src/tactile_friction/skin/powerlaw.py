@@ -91,24 +91,61 @@ class PowerLaw:
         check_array(self.exponent, "exponent", "", minimum=-3.0, allow_nan=False)
 
     def modulus(self, length_scale):
-        """E*(a) = C a^x [Pa] (Eq 2.11 / 2.19 / 3.1)."""
+        """E*(a) = C a^x [Pa] (Eq 2.11 / 2.19 / 3.1).
+
+        Parameters
+        ----------
+        length_scale : array_like
+            Contact length scale a [m], > 0.
+        """
         a = check_array(length_scale, "length_scale", "m")
         return self.coefficient * a**self.exponent
 
     def area_constant(self, radius):
-        """K of Eq 2.13 for a sphere of ``radius`` [m]."""
+        """K of Eq 2.13 for a sphere of ``radius`` [m N^(-1/(3+x))].
+
+        Parameters
+        ----------
+        radius : array_like
+            Sphere radius R [m], > 0.
+        """
         return power_law_area_constant(radius, self.coefficient, self.exponent)
 
     def contact_radius(self, radius, normal_load):
-        """Closed-form contact radius a = K F^(1/(3+x)) [m] (Eq 2.12)."""
+        """Closed-form contact radius a = K F^(1/(3+x)) [m] (Eq 2.12-2.13).
+
+        Parameters
+        ----------
+        radius : array_like
+            Sphere radius R [m], > 0.
+        normal_load : array_like
+            Normal load F [N], >= 0.
+        """
         return power_law_contact_radius(radius, normal_load, self.coefficient, self.exponent)
 
     def contact_area(self, radius, normal_load):
-        """Contact area A = pi K^2 F^(2/(3+x)) [m^2] (Eq 2.12 / 3.2)."""
+        """Contact area A = pi K^2 F^(2/(3+x)) [m^2] (Eq 2.12 / 3.2).
+
+        Parameters
+        ----------
+        radius : array_like
+            Sphere radius R [m], > 0.
+        normal_load : array_like
+            Normal load F [N], >= 0.
+        """
         return np.pi * self.contact_radius(radius, normal_load) ** 2
 
     def covers(self, length_scale):
-        """True where ``length_scale`` lies within the fitted range (always True if unknown)."""
+        """True where ``length_scale`` lies within the fitted range (always True if unknown).
+
+        A power law describes E*_eff(a) only locally, at one scale (Ch 2.2.1, Fig 2.3); this
+        tells whether a length scale is within the range the law was fitted over.
+
+        Parameters
+        ----------
+        length_scale : array_like
+            Contact length scale a [m].
+        """
         a = np.asarray(length_scale, dtype=float)
         if np.isnan(self.length_scale_min):
             return np.ones(a.shape, dtype=bool)

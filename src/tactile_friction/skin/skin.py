@@ -86,17 +86,43 @@ class LayeredSkin:
 
     # -- Eq 2.9-2.10 --------------------------------------------------------------------
     def effective_modulus(self, length_scale):
-        """E*_eff(a) [Pa], Eq 2.9-2.10."""
+        """E*_eff(a) [Pa], Eq 2.9-2.10 (see :func:`layered_effective_modulus`).
+
+        Parameters
+        ----------
+        length_scale : array_like
+            Contact length scale a (contact radius) [m], > 0.
+        """
         return layered_effective_modulus(length_scale, self.thicknesses, self.moduli,
                                          self.substrate_modulus)
 
     def local_exponent(self, length_scale):
-        """d ln E*_eff / d ln a [-] at ``length_scale``."""
+        """d ln E*_eff / d ln a [-] of Eq 2.9 at ``length_scale``.
+
+        The exponent of the local power law E* = C a^x (Eq 2.11 / 2.19) touching the curve
+        there (Fig 2.3); see :func:`layered_local_exponent`.
+
+        Parameters
+        ----------
+        length_scale : array_like
+            Contact length scale a [m], > 0.
+        """
         return layered_local_exponent(length_scale, self.thicknesses, self.moduli,
                                       self.substrate_modulus)
 
     def power_law(self, length_scale_min, length_scale_max, points: int = 41) -> PowerLaw:
-        """Power law C a^x fitted to E*_eff over [min, max] (log-spaced points, log-log fit)."""
+        """Power law C a^x (Eq 2.11 / 2.19) fitted to E*_eff of Eq 2.9 over [min, max].
+
+        The fit is by least squares in log-log axes over log-spaced points, as the thesis
+        describes the curve of Fig 2.3 locally (Ch 2.2.1); see :func:`fit_power_law`.
+
+        Parameters
+        ----------
+        length_scale_min, length_scale_max : float
+            Range of length scales a [m], > 0, max > min.
+        points : int
+            Number of log-spaced length scales fitted.
+        """
         lo = as_si(length_scale_min, "length_scale_min", "m")
         hi = as_si(length_scale_max, "length_scale_max", "m")
         if not hi > lo:
@@ -107,7 +133,18 @@ class LayeredSkin:
                              source=f"fit of E*_eff ({self.name}) over {lo:.3g}-{hi:.3g} m")
 
     def contact(self, radius, normal_load) -> SkinContact:
-        """Sphere of ``radius`` [m] at ``normal_load`` [N] on this skin (Paper B Fig 8)."""
+        """Sphere of ``radius`` [m] at ``normal_load`` [N] on this skin (Paper B Fig 8).
+
+        Hertz (Eq 2.5-2.6) with the scale-dependent modulus E*_eff(a) of Eq 2.9; see
+        :func:`layered_contact`.
+
+        Parameters
+        ----------
+        radius : array_like
+            Sphere (probe, indenter or asperity) radius R [m], > 0.
+        normal_load : array_like
+            Normal load F [N], >= 0.
+        """
         r = as_si(radius, "radius", "m")
         f = as_si(normal_load, "normal_load", "N", min_inclusive=True)
         a, d, e = layered_contact(r, f, self.thicknesses, self.moduli, self.substrate_modulus)
@@ -123,6 +160,16 @@ class LayeredSkin:
         The ranges are those of :attr:`modulus_ranges` and :attr:`thickness_ranges` (Paper B
         Table 2); each parameter with a range is set to its minimum or its maximum, all 2^k
         combinations are evaluated (vectorised) and the envelope is returned.
+
+        Parameters
+        ----------
+        length_scale : array_like
+            Contact length scale a [m], > 0.
+
+        Returns
+        -------
+        low, high : numpy.ndarray
+            Lowest and highest E*_eff(a) [Pa], shaped like ``length_scale``.
         """
         a = np.asarray(length_scale, dtype=float)
         options = []
