@@ -16,7 +16,7 @@ from tactile_friction.calibration import (
     thesis_fit_data,
 )
 from tactile_friction.design import design_textures
-from tactile_friction.friction import PressureDependentShear
+from tactile_friction.friction import SHEAR_LAWS, PressureDependentShear
 from tactile_friction.models.finger_on_texture import finger_on_texture
 from tactile_friction.sweep import plot_sweep, sweep
 from tactile_friction.units import InputError
@@ -60,17 +60,17 @@ def test_law_comparison_prefers_the_true_law():
 
 def test_thesis_leave_one_out_is_reported():
     res = compare_laws()
-    assert {lf.name for lf in res.laws} == {"constant", "pressure", "viscous"}
+    assert {lf.name for lf in res.laws} == set(SHEAR_LAWS)
     for lf in res.laws:
         assert np.all(np.isfinite(lf.loo_predicted)) and lf.loo_mean_abs_relative_error > 0
         assert set(lf.as_json()) >= {"name", "parameters", "rmse", "loo_mean_abs_relative_error"}
     const = res.law("constant")
     assert 1.4e6 <= const.parameters["shear_strength"][0] <= 4.5e6    # the thesis's range
-    best, provenance = best_calibration()
-    assert best.name == res.best and "leave-one-out" in provenance
+    best = best_calibration()
+    assert best.shear_law.name == res.best and "leave-one-out" in best.provenance
     # predict uses the best calibration
     r = tf.predict(texture="R5-L50")
-    assert r.inputs["shear_law"] == best.name and "leave-one-out" in r.inputs["calibration"]
+    assert r.inputs["shear_law"] == res.best and "leave-one-out" in r.inputs["calibration"]
 
 
 def test_fit_data_from_csv_and_errors(tmp_path):
@@ -170,7 +170,7 @@ def test_every_design_meets_its_target_and_is_valid():
     assert designs
     for d in designs:
         res = finger_on_texture(d.tip_radius, d.spacing, 1.0, work_of_adhesion=0.02,
-                                shear_law=best_calibration()[0].shear_law(),
+                                shear_law=best_calibration().shear_law,
                                 asperity_height=d.asperity_height, saddle_height=d.saddle_height)
         assert 0.42 <= float(res.friction_coefficient) <= 0.48
         assert bool(res.valid)

@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from .bodies.condition import skin_condition
 from .bodies.finger import Fingerpad
 from .bodies.finger_file import resolve_finger
 from .bodies.texture import texture_preset
-from .calibration import DEFAULT_LOSS_FRACTION, default_calibration, resolve_shear_law
+from .calibration import DEFAULT_LOSS_FRACTION, resolve_shear_law
 from .friction import ShearLaw
 from .friction import shear_law as make_shear_law
 from .models.finger_on_texture import FingerTextureResult, finger_on_texture
@@ -20,7 +18,7 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
             skin: str = "normal", work_of_adhesion=None, shear_strength=None,
             shear_law: str | ShearLaw | None = None, loss_fraction=None,
             finger: str | Fingerpad = "thesis-index", deformation_load: str = "applied",
-            **shear_parameters) -> FingerTextureResult:
+            calibration=None, **shear_parameters) -> FingerTextureResult:
     """Coefficient of friction of a fingerpad on a regular texture, with its explanation.
 
     Every quantity may be a float or array in SI, a pint quantity, or a text with its unit
@@ -52,16 +50,21 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
         ``tactile finger-profile`` (``.toml``) or a Fingerpad.
     deformation_load : {"applied", "apparent"}
         Load in the deformation term (Eq 3.9 as printed, or the total apparent load).
+    calibration : ModelCalibration, str or os.PathLike, optional
+        The calibration applied when neither ``shear_strength`` nor ``shear_law`` is given: a
+        file from ``tactile fit --output``, or the default (see Notes).
     **shear_parameters
         Parameters of the named ``shear_law`` (see its ``PARAMETERS``; texts with units are
         accepted, e.g. ``intrinsic_shear_strength="1 kPa"``).
 
     Notes
     -----
-    With neither ``shear_strength`` nor ``shear_law`` the default calibration applies: the
-    shear-strength law with the lowest leave-one-out error on the thesis's dry-skin measurements
-    (:func:`tactile_friction.calibration.best_calibration`; with a ``loss_fraction`` other than the
-    default, the least-squares constant at that loss fraction); its provenance is recorded in
+    With neither ``shear_strength`` nor ``shear_law`` a calibration applies
+    (:func:`tactile_friction.calibration.resolve_calibration`, the one place where it is
+    settled): ``calibration`` if given (its law, and its loss fraction and works of adhesion
+    unless given here), else the shear-strength law with the lowest leave-one-out error on the
+    thesis's dry-skin measurements, fitted at the loss fraction used (0.55 by default, so that
+    passing 0.55 gives the identical result). Its provenance is recorded in
     ``result.inputs["calibration"]``.
     """
     tex = texture_preset(texture) if texture is not None else None
@@ -77,9 +80,9 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
     lam = as_si(spacing, "spacing", "m")
     f = as_si(normal_load, "normal_load", "N")
     cond = skin_condition(skin)
-    w = cond.work_of_adhesion if work_of_adhesion is None else as_si(
+    w = None if work_of_adhesion is None else as_si(
         work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
-    beta = DEFAULT_LOSS_FRACTION if loss_fraction is None else as_si(
+    beta = None if loss_fraction is None else as_si(
         loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0, min_inclusive=True)
     fp = resolve_finger(finger)
 
@@ -96,12 +99,12 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
     else:
         law = shear_law if isinstance(shear_law, ShearLaw) or shear_law is None else \
             make_shear_law(shear_law, **shear_parameters)
-    if tau is None and law is None and loss_fraction is not None:
-        # the best law was fitted at beta = 0.55: refit the constant at this beta
-        cal = default_calibration(float(np.mean(beta)))
-        tau, calibration = cal.shear_strength, cal.provenance
-    else:
-        tau, law, calibration = resolve_shear_law(tau, law)
+    tau, law, cal = resolve_shear_law(tau, law, calibration=calibration, loss_fraction=beta)
+    if cal is not None:
+        beta = cal.loss_fraction if beta is None else beta
+        w = cal.work_of_adhesion.get(cond.name) if w is None else w
+    beta = DEFAULT_LOSS_FRACTION if beta is None else beta
+    w = cond.work_of_adhesion if w is None else w
 
     heights = {}
     if tex is not None:
@@ -110,6 +113,6 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
                                shear_law=law, loss_fraction=beta, finger=fp,
                                deformation_load=deformation_load, **heights)
     result.inputs.update({"skin": cond.name, "texture": texture})
-    if calibration is not None:
-        result.inputs["calibration"] = calibration
+    if cal is not None:
+        result.inputs["calibration"] = cal.provenance
     return result

@@ -28,8 +28,8 @@ default of ``predict``.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
-from functools import cache, lru_cache
+from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -39,7 +39,7 @@ from .bodies.condition import skin_condition
 from .bodies.finger_file import resolve_finger
 from .bodies.texture import texture_preset
 from .data import read_table
-from .friction import SHEAR_LAWS, ShearLaw
+from .friction import SHEAR_LAWS, ShearLaw, shear_law
 from .models.finger_on_texture import (
     DEFAULT_LOSS_FRACTION,
     DEFAULT_WORK_OF_ADHESION,
@@ -48,9 +48,10 @@ from .models.finger_on_texture import (
 from .units import InputError
 
 __all__ = ["Calibration", "DEFAULT_LOSS_FRACTION", "FitData", "FitResult", "LawFit",
-           "best_calibration", "compare_laws", "default_calibration", "fit_law",
-           "load_fit_data", "parity_plot", "per_sample_shear_strength", "resolve_shear_law",
-           "thesis_fit_data"]
+           "ModelCalibration", "best_calibration", "calibration_from_fit", "compare_laws",
+           "default_calibration", "fit_law", "held_out_calibration", "load_fit_data", "parity_plot",
+           "per_sample_shear_strength", "read_calibration_file", "resolve_calibration",
+           "resolve_shear_law", "thesis_fit_data", "write_calibration_file"]
 
 
 # -- data ---------------------------------------------------------------------------------------
@@ -288,6 +289,7 @@ class _Problem:
     skins: tuple[str, ...]
     fit_loss: bool
     fit_w: bool
+    loss_fraction: float = DEFAULT_LOSS_FRACTION     # fixed beta, or the start when fitted
 
     @property
     def names(self) -> list[str]:
@@ -307,7 +309,7 @@ class _Problem:
         lo = [p.lower for p in law_p]
         hi = [p.upper for p in law_p]
         if self.fit_loss:
-            init, lo, hi = init + [DEFAULT_LOSS_FRACTION], lo + [0.0], hi + [1.0]
+            init, lo, hi = init + [self.loss_fraction], lo + [0.0], hi + [1.0]
         if self.fit_w:
             w = [skin_condition(s).work_of_adhesion for s in self.skins]
             init, lo, hi = init + w, lo + [0.0] * len(w), hi + [1.0] * len(w)
@@ -317,7 +319,7 @@ class _Problem:
         k = len(self.law.fitted_parameters())
         law = self.law(**dict(zip([p.name for p in self.law.fitted_parameters()], theta[:k],
                                   strict=True)))
-        beta = theta[k] if self.fit_loss else DEFAULT_LOSS_FRACTION
+        beta = theta[k] if self.fit_loss else self.loss_fraction
         w = {s: skin_condition(s).work_of_adhesion for s in self.skins}
         if self.fit_w:
             w = dict(zip(self.skins, theta[k + int(self.fit_loss):], strict=True))
@@ -352,7 +354,8 @@ def _solve(problem: _Problem, data: FitData, finger, x0=None):
 
 
 def fit_law(name: str, data: FitData, *, finger="thesis-index",
-            fit_loss_fraction: bool = False, fit_work_of_adhesion: bool = False) -> LawFit:
+            fit_loss_fraction: bool = False, fit_work_of_adhesion: bool = False,
+            loss_fraction: float = DEFAULT_LOSS_FRACTION) -> LawFit:
     """Fit one shear-strength law (see the module docstring) and cross-validate it.
 
     Parameters
@@ -367,12 +370,14 @@ def fit_law(name: str, data: FitData, *, finger="thesis-index",
         Also fit beta (else 0.55, Ch 4.2).
     fit_work_of_adhesion : bool
         Also fit one W12 per skin state (else that of the state, ``bodies.condition``).
+    loss_fraction : float
+        beta [-] held fixed (or the start of its fit); 0.55 (Ch 4.2).
     """
     if name not in SHEAR_LAWS:
         raise InputError(f"law = {name!r} is unknown: expected one of {', '.join(SHEAR_LAWS)}")
     fp = resolve_finger(finger)
     problem = _Problem(SHEAR_LAWS[name], tuple(dict.fromkeys(data.skin)), fit_loss_fraction,
-                       fit_work_of_adhesion)
+                       fit_work_of_adhesion, float(loss_fraction))
     n_par = len(problem.names)
     if len(data) <= n_par:
         raise InputError(f"{len(data)} data points cannot determine {n_par} parameters of the "
@@ -397,8 +402,8 @@ def fit_law(name: str, data: FitData, *, finger="thesis-index",
 
 
 def compare_laws(data: FitData | None = None, *, laws=tuple(SHEAR_LAWS), finger="thesis-index",
-                 fit_loss_fraction: bool = False,
-                 fit_work_of_adhesion: bool = False) -> FitResult:
+                 fit_loss_fraction: bool = False, fit_work_of_adhesion: bool = False,
+                 loss_fraction: float = DEFAULT_LOSS_FRACTION) -> FitResult:
     """Fit every law in ``laws`` to ``data`` and rank them by leave-one-out error.
 
     Parameters
@@ -413,35 +418,199 @@ def compare_laws(data: FitData | None = None, *, laws=tuple(SHEAR_LAWS), finger=
         Also fit beta.
     fit_work_of_adhesion : bool
         Also fit one W12 per skin state.
+    loss_fraction : float
+        beta [-] held fixed (or the start of its fit); 0.55 (Ch 4.2).
     """
     data = thesis_fit_data() if data is None else data
     fits = tuple(fit_law(name, data, finger=finger, fit_loss_fraction=fit_loss_fraction,
-                         fit_work_of_adhesion=fit_work_of_adhesion) for name in laws)
+                         fit_work_of_adhesion=fit_work_of_adhesion,
+                         loss_fraction=loss_fraction) for name in laws)
     scored = [f for f in fits if np.isfinite(f.loo_mean_abs_relative_error)]
     best = min(scored or fits, key=lambda f: (f.loo_mean_abs_relative_error, len(f.parameters)))
     return FitResult(fits, best.name, data, resolve_finger(finger).name,
                      {"fit_loss_fraction": fit_loss_fraction,
-                      "fit_work_of_adhesion": fit_work_of_adhesion})
+                      "fit_work_of_adhesion": fit_work_of_adhesion,
+                      "loss_fraction": float(loss_fraction)})
 
 
-@cache
-def best_calibration() -> tuple[LawFit, str]:
-    """The best-supported calibration on the bundled thesis data, and its provenance text."""
-    res = compare_laws()
-    best = res.law(res.best)
-    params = ", ".join(f"{k} = {v:.4g}" for k, (v, _) in best.parameters.items())
-    return best, (f"shear law '{best.name}' ({params}) fitted to the {len(res.data)} dry-skin "
-                  f"textures of Thesis Ch 4.2 (beta = {DEFAULT_LOSS_FRACTION:g}, W12 = "
-                  f"{DEFAULT_WORK_OF_ADHESION * 1e3:g} mN/m); best of "
-                  f"{', '.join(f.name for f in res.laws)} by leave-one-out error "
-                  f"({best.loo_mean_abs_relative_error:.1%}); see 'tactile fit'")
+@dataclass(frozen=True)
+class ModelCalibration:
+    """The calibrated model: a shear-strength law with the loss fraction (and any works of
+    adhesion) it was fitted with, its leave-one-out error and where it comes from.
+
+    This is what ``tactile fit --output`` writes and ``--calibration FILE`` applies.
+    """
+
+    shear_law: ShearLaw
+    loss_fraction: float                      # -
+    loo_mean_abs_relative_error: float        # -
+    provenance: str
+    work_of_adhesion: dict = field(default_factory=dict)   # skin state -> W12 [N/m], if fitted
+    points: int = 0
+
+    def as_json(self) -> dict:
+        """The calibration as written to a calibration file (SI)."""
+        return {"kind": "tactile-friction calibration", "shear_law": self.shear_law.name,
+                "parameters": self.shear_law.parameters(), "loss_fraction": self.loss_fraction,
+                "work_of_adhesion": dict(self.work_of_adhesion),
+                "loo_mean_abs_relative_error": self.loo_mean_abs_relative_error,
+                "points": self.points, "provenance": self.provenance}
 
 
-def resolve_shear_law(shear_strength=None, shear_law: ShearLaw | None = None):
-    """The shear-strength inputs of a chain, with the default calibration filled in.
+def calibration_from_fit(result: FitResult, law: str | None = None,
+                         source: str = "the bundled dry-skin textures of Thesis Ch 4.2"
+                         ) -> ModelCalibration:
+    """The calibration of one law of a :func:`compare_laws` result (its best law by default).
 
-    Returns ``(shear_strength, shear_law, provenance)``: what was given, or, with neither, the
-    best law of :func:`best_calibration` and its provenance text (None when given).
+    Parameters
+    ----------
+    result : FitResult
+        The fits.
+    law : str, optional
+        Which law; ``result.best`` by default.
+    source : str
+        The data, in words, for the provenance text.
+    """
+    fit = result.law(law or result.best)
+    values = {k: v for k, (v, _) in fit.parameters.items()}
+    beta = values.get("loss_fraction", result.options.get("loss_fraction",
+                                                          DEFAULT_LOSS_FRACTION))
+    w = {k[len("work_of_adhesion["):-1]: v for k, v in values.items()
+         if k.startswith("work_of_adhesion[")}
+    params = ", ".join(f"{k} = {v:.4g}" for k, v in values.items())
+    provenance = (f"shear law '{fit.name}' ({params}) fitted to the {len(result.data)} points of "
+                  f"{source} (beta = {beta:g}, W12 = "
+                  + (", ".join(f"{s} {v * 1e3:.3g} mN/m" for s, v in w.items()) if w else
+                     f"{DEFAULT_WORK_OF_ADHESION * 1e3:g} mN/m for normal skin")
+                  + f"); {'best' if fit.name == result.best else 'one'} of "
+                  f"{', '.join(f.name for f in result.laws)} by leave-one-out error "
+                  f"({fit.loo_mean_abs_relative_error:.1%}); see 'tactile fit'")
+    return ModelCalibration(fit.shear_law(), float(beta), fit.loo_mean_abs_relative_error,
+                            provenance, w, len(result.data))
+
+
+@lru_cache(maxsize=16)
+def best_calibration(loss_fraction: float = DEFAULT_LOSS_FRACTION) -> ModelCalibration:
+    """The default calibration: of every law of the registry, the one with the lowest
+    leave-one-out error on the five dry-skin textures of Ch 4.2, fitted at ``loss_fraction``.
+
+    Parameters
+    ----------
+    loss_fraction : float
+        beta [-] of the fit; 0.55 (Ch 4.2).
+    """
+    return calibration_from_fit(compare_laws(loss_fraction=float(loss_fraction)))
+
+
+def held_out_calibration(index: int, data: FitData | None = None, *,
+                         loss_fraction: float = DEFAULT_LOSS_FRACTION) -> ModelCalibration:
+    """The default calibration refitted without point ``index``: the law is chosen and fitted
+    on the other points only, so that a prediction of that point with it is held out.
+
+    Parameters
+    ----------
+    index : int
+        The point left out (an index into ``data``).
+    data : FitData, optional
+        The calibration data; the five dry-skin textures of Ch 4.2 by default.
+    loss_fraction : float
+        beta [-] of the fit; 0.55 (Ch 4.2).
+    """
+    data = thesis_fit_data() if data is None else data
+    if not 0 <= index < len(data):
+        raise InputError(f"index = {index} is out of range: expected 0 to {len(data) - 1}")
+    keep = np.arange(len(data)) != index
+    cal = calibration_from_fit(compare_laws(data.subset(keep), loss_fraction=loss_fraction),
+                               source=f"the calibration data without {data.labels[index]}")
+    return cal
+
+
+def write_calibration_file(path, calibration: ModelCalibration, *,
+                           provenance: dict | None = None) -> Path:
+    """Write a calibration file (JSON, SI), whole or not at all.
+
+    Parameters
+    ----------
+    path : str or Path
+        Destination ``.json`` file.
+    calibration : ModelCalibration
+        What to store.
+    provenance : dict, optional
+        ``version`` and ``command`` that made it.
+    """
+    from .fileio import write_atomic
+
+    doc = {**calibration.as_json(), **(provenance or {})}
+    return write_atomic(path, json.dumps(doc, indent=2, allow_nan=False) + "\n")
+
+
+def read_calibration_file(path) -> ModelCalibration:
+    """Read a calibration file written by ``tactile fit --output``.
+
+    Parameters
+    ----------
+    path : str or Path
+        The ``.json`` file.
+    """
+    p = Path(path)
+    try:
+        doc = json.loads(p.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError(f"calibration = {str(p)!r}: no such file") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"calibration = {str(p)!r} is not a calibration file (JSON from "
+                         f"'tactile fit --output'): {exc}") from None
+    if not isinstance(doc, dict) or doc.get("kind") != "tactile-friction calibration":
+        raise InputError(f"calibration = {str(p)!r} is not a calibration file (written by "
+                         "'tactile fit --output')")
+    try:
+        law = shear_law(doc["shear_law"], **doc["parameters"])
+        beta = float(doc["loss_fraction"])
+        w = {str(k): float(v) for k, v in doc.get("work_of_adhesion", {}).items()}
+    except (KeyError, TypeError, ValueError) as exc:
+        raise InputError(f"calibration = {str(p)!r}: missing or bad entry {exc}") from None
+    if not 0.0 <= beta <= 1.0:
+        raise InputError(f"calibration = {str(p)!r}: loss_fraction = {beta:g} is out of range: "
+                         "expected 0 to 1")
+    return ModelCalibration(law, beta, float(doc.get("loo_mean_abs_relative_error", "nan")),
+                            f"{doc.get('provenance', '')} (file {p})", w,
+                            int(doc.get("points", 0)))
+
+
+def resolve_calibration(calibration=None, loss_fraction=None) -> ModelCalibration:
+    """The one place where the default calibration is settled.
+
+    Parameters
+    ----------
+    calibration : ModelCalibration, str or os.PathLike, optional
+        A calibration, or a file from ``tactile fit --output``; the best law on the thesis's
+        dry-skin data (:func:`best_calibration`) by default.
+    loss_fraction : float or array_like, optional
+        beta [-] the prediction uses. With the default calibration the laws are fitted at this
+        beta (one value; an array of several values uses the calibration at 0.55 and says so);
+        a given calibration is used as fitted.
+    """
+    if isinstance(calibration, ModelCalibration):
+        return calibration
+    if calibration is not None:
+        return read_calibration_file(calibration)
+    if loss_fraction is None:
+        return best_calibration()
+    values = np.unique(np.asarray(loss_fraction, dtype=float))
+    if values.size == 1:
+        return best_calibration(float(values[0]))
+    cal = best_calibration()
+    return replace(cal, provenance=cal.provenance + f"; fitted at beta = {cal.loss_fraction:g}, "
+                   "applied with the given loss fractions")
+
+
+def resolve_shear_law(shear_strength=None, shear_law: ShearLaw | None = None, *,
+                      calibration=None, loss_fraction=None):
+    """The shear-strength inputs of a chain, with the calibration filled in when neither is
+    given.
+
+    Returns ``(shear_strength, shear_law, calibration)``: what was given (and None), or the
+    law of :func:`resolve_calibration` and that calibration.
 
     Parameters
     ----------
@@ -449,10 +618,14 @@ def resolve_shear_law(shear_strength=None, shear_law: ShearLaw | None = None):
         A constant shear strength [Pa].
     shear_law : ShearLaw, optional
         A law object of :data:`tactile_friction.friction.SHEAR_LAWS`.
+    calibration : ModelCalibration, str or os.PathLike, optional
+        As for :func:`resolve_calibration`.
+    loss_fraction : float or array_like, optional
+        As for :func:`resolve_calibration`.
     """
     if shear_strength is None and shear_law is None:
-        best, provenance = best_calibration()
-        return None, best.shear_law(), provenance
+        cal = resolve_calibration(calibration, loss_fraction)
+        return None, cal.shear_law, cal
     return shear_strength, shear_law, None
 
 

@@ -55,7 +55,7 @@ def design_textures(target, *, tolerance: float = 0.05, normal_load: float = 1.0
                     spacing_range=(10e-6, 300e-6), asperity_height_range=(10e-6, 30e-6),
                     grid: int = 60, samples: int = 200, seed=0, top: int = 10,
                     finger: Fingerpad | str = "thesis-index", shear_law=None,
-                    shear_strength=None) -> list[Design]:
+                    shear_strength=None, calibration=None) -> list[Design]:
     """Feasible textures for a target coefficient of friction, most robust first.
 
     Parameters
@@ -82,6 +82,9 @@ def design_textures(target, *, tolerance: float = 0.05, normal_load: float = 1.0
         The fingerpad.
     shear_law, shear_strength : optional
         The shear law (the best calibration by default).
+    calibration : ModelCalibration, str or os.PathLike, optional
+        Calibration applied when no shear strength or law is given (a file from
+        ``tactile fit --output``; the default calibration otherwise).
     """
     lo, hi = (target - tolerance, target + tolerance) if np.ndim(target) == 0 else target
     lo, hi = float(lo), float(hi)
@@ -96,7 +99,8 @@ def design_textures(target, *, tolerance: float = 0.05, normal_load: float = 1.0
     if grid < 2 or top < 1:
         raise InputError("grid must be >= 2 and top >= 1")
     fp = resolve_finger(finger)
-    shear_strength, shear_law, _ = resolve_shear_law(shear_strength, shear_law)
+    shear_strength, shear_law, _ = resolve_shear_law(shear_strength, shear_law,
+                                                     calibration=calibration)
     w_target = skin_condition(skin).work_of_adhesion
     r = np.geomspace(*tip_radius_range, grid)[:, None]
     lam = np.geomspace(*spacing_range, grid)[None, :]

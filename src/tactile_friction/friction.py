@@ -18,8 +18,8 @@ import numpy as np
 from .units import InputError, as_si, check_array
 
 __all__ = [
-    "ConstantShear", "LawParameter", "PressureDependentShear", "SHEAR_LAWS", "ShearLaw",
-    "ViscousFilmShear",
+    "AdhesivePressureShear", "ConstantShear", "EffectiveLoadFriction", "LawParameter",
+    "PressureDependentShear", "SHEAR_LAWS", "ShearLaw", "ViscousFilmShear",
     "adhesion_friction_force", "apparent_friction_coefficient", "deformation_friction_force",
     "friction_coefficient", "lipid_film_thickness", "pressure_dependent_shear_strength",
     "real_friction_coefficient", "shear_law", "two_term_friction_force",
@@ -230,11 +230,17 @@ class ShearLaw:
             object.__setattr__(self, p.name, float(as_si(getattr(self, p.name), p.name, p.unit,
                                                          min_inclusive=p.min_inclusive)))
 
-    def evaluate(self, real_contact_area, normal_load):  # pragma: no cover - interface
+    #: Whether :meth:`evaluate` needs the load carried with adhesion (``adhesive_load``).
+    NEEDS_ADHESIVE_LOAD: ClassVar[bool] = False
+
+    def evaluate(self, real_contact_area, normal_load,
+                 adhesive_load=None):  # pragma: no cover - interface
         """Shear strength tau [Pa] of the adhesion term F = tau A_real (Eq 2.3, Paper A Eq 10).
 
-        Subclasses give tau as constant (Ch 4.2), pressure dependent (Paper A Eq 12) or from a
-        sheared lipid film (Paper A Eq 11).
+        Subclasses give tau as constant (Ch 4.2), pressure dependent (Paper A Eq 12, at the
+        pressure of the external load or of the load carried with adhesion), from a sheared
+        lipid film (Paper A Eq 11), or as Paper D's coefficient of the effective normal load
+        (Paper D Eq 13-15).
 
         Parameters
         ----------
@@ -242,6 +248,9 @@ class ShearLaw:
             Real contact area A_real [m^2], >= 0.
         normal_load : array_like
             Normal load F [N] over that area, >= 0.
+        adhesive_load : array_like, optional
+            The load the contact spots carry with adhesion [N] (the JKR apparent load
+            N F_app,i of Eq 2.25); used only by the laws that need it.
 
         Returns
         -------
@@ -281,7 +290,7 @@ class ConstantShear(ShearLaw):
     PARAMETERS = (LawParameter("shear_strength", "Pa", "interfacial shear strength tau",
                                2e6, 0.0, 1e9),)
 
-    def evaluate(self, real_contact_area, normal_load):
+    def evaluate(self, real_contact_area, normal_load, adhesive_load=None):
         """The constant tau of Eq 2.3 / 3.9 [Pa], as fitted in Ch 4.2, whatever the area and load.
 
         Parameters
@@ -290,6 +299,8 @@ class ConstantShear(ShearLaw):
             Real contact area [m^2]; sets only the shape of the result.
         normal_load : array_like
             Normal load [N]; sets only the shape of the result.
+        adhesive_load : array_like, optional
+            Not used.
         """
         return _full(self.shear_strength, real_contact_area, normal_load)
 
@@ -306,7 +317,7 @@ class PressureDependentShear(ShearLaw):
                   LawParameter("pressure_coefficient", "", "pressure coefficient alpha",
                                0.1, 0.0, 10.0))
 
-    def evaluate(self, real_contact_area, normal_load):
+    def evaluate(self, real_contact_area, normal_load, adhesive_load=None):
         """tau = tau_0 + alpha p [Pa] with p = F / A_real (Paper A Eq 12).
 
         Parameters
@@ -316,6 +327,8 @@ class PressureDependentShear(ShearLaw):
             load gives an infinite pressure, rejected with :class:`InputError`; 0/0 gives NaN).
         normal_load : array_like
             Normal load F [N] carried by that area, >= 0.
+        adhesive_load : array_like, optional
+            Not used (see ``pressure-adhesive``).
         """
         with np.errstate(divide="ignore", invalid="ignore"):
             p = np.asarray(normal_load, dtype=float) / np.asarray(real_contact_area, dtype=float)
@@ -343,7 +356,7 @@ class ViscousFilmShear(ShearLaw):
                   LawParameter("film_thickness", "m", "lipid film thickness t", 1e-9, 1e-13,
                                1e-3, min_inclusive=False))
 
-    def evaluate(self, real_contact_area, normal_load):
+    def evaluate(self, real_contact_area, normal_load, adhesive_load=None):
         """tau = eta v / t [Pa] of the lipid film (Paper A Eq 11), whatever the area and load.
 
         Parameters
@@ -352,14 +365,85 @@ class ViscousFilmShear(ShearLaw):
             Real contact area [m^2]; sets only the shape of the result.
         normal_load : array_like
             Normal load [N]; sets only the shape of the result.
+        adhesive_load : array_like, optional
+            Not used.
         """
         tau = viscous_shear_strength(self.viscosity, self.sliding_velocity, self.film_thickness)
         return _full(tau, real_contact_area, normal_load)
 
 
+def _needs_adhesive_load(law: ShearLaw, adhesive_load):
+    if adhesive_load is None:
+        raise InputError(f"shear law {law.name!r} needs adhesive_load, the load the contact "
+                         "spots carry with adhesion (the JKR apparent load, Eq 2.25)")
+    return np.asarray(adhesive_load, dtype=float)
+
+
+@dataclass(frozen=True)
+class AdhesivePressureShear(PressureDependentShear):
+    """tau = tau_0 + alpha p_adh with p_adh = F_app / A_real: Paper A Eq 12 at the mean pressure
+    of the load the contacts carry with adhesion (the JKR apparent load, Eq 2.25), not of the
+    external load alone."""
+
+    name = "pressure-adhesive"
+    NEEDS_ADHESIVE_LOAD = True
+
+    def evaluate(self, real_contact_area, normal_load, adhesive_load=None):
+        """tau = tau_0 + alpha F_app / A_real [Pa] (Paper A Eq 12 with the JKR load, Eq 2.25).
+
+        Parameters
+        ----------
+        real_contact_area : array_like
+            Real contact area A_real [m^2], > 0 where loaded.
+        normal_load : array_like
+            External normal load [N]; sets only the shape of the result.
+        adhesive_load : array_like
+            The load the contact spots carry with adhesion, N F_app,i [N], >= 0 (required).
+        """
+        f_app = _needs_adhesive_load(self, adhesive_load)
+        return super().evaluate(real_contact_area, np.broadcast_to(
+            f_app, np.broadcast_shapes(np.shape(f_app), np.shape(normal_load))))
+
+
+@dataclass(frozen=True)
+class EffectiveLoadFriction(ShearLaw):
+    """Paper D's effective normal load (Paper D Eq 13-15): the adhesion term is a coefficient
+    times the load the contact spots carry, the applied load plus normal adhesion,
+    F_mu,adh = mu_adh (F_N + F_adh). At the asperity level that load is the JKR apparent load
+    N F_app,i (Eq 2.25), so tau A_real = mu_adh N F_app,i, i.e. tau = mu_adh F_app / A_real; the
+    deformation term (Eq 2.4) stays as it is.
+    """
+
+    adhesion_coefficient: float
+    name = "effective-load"
+    NEEDS_ADHESIVE_LOAD = True
+    PARAMETERS = (LawParameter("adhesion_coefficient", "", "coefficient mu_adh of the load "
+                               "carried with adhesion", 0.3, 0.0, 10.0),)
+
+    def evaluate(self, real_contact_area, normal_load, adhesive_load=None):
+        """tau = mu_adh F_app / A_real [Pa], so that tau A_real = mu_adh F_app (Paper D Eq 14).
+
+        Parameters
+        ----------
+        real_contact_area : array_like
+            Real contact area A_real [m^2], > 0 where loaded.
+        normal_load : array_like
+            External normal load [N]; sets only the shape of the result.
+        adhesive_load : array_like
+            The load the contact spots carry with adhesion, N F_app,i [N], >= 0 (required).
+        """
+        f_app = _needs_adhesive_load(self, adhesive_load)
+        area = np.asarray(real_contact_area, dtype=float)
+        shape = np.broadcast_shapes(area.shape, np.shape(normal_load), f_app.shape)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tau = self.adhesion_coefficient * f_app / area
+        return np.broadcast_to(np.where((area == 0) & (f_app == 0), 0.0, tau), shape)
+
+
 #: The shear-strength laws by name: the one registry the chains, calibration, API and CLI use.
 SHEAR_LAWS: dict[str, type[ShearLaw]] = {
-    cls.name: cls for cls in (ConstantShear, PressureDependentShear, ViscousFilmShear)}
+    cls.name: cls for cls in (ConstantShear, PressureDependentShear, AdhesivePressureShear,
+                              ViscousFilmShear, EffectiveLoadFriction)}
 
 
 def shear_law(name: str, **parameters) -> ShearLaw:

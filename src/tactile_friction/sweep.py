@@ -55,7 +55,7 @@ def _inputs(axes, fixed, index_arrays):
     return vals
 
 
-def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed):
+def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, beta):
     flat = np.arange(start, stop)
     idx = np.unravel_index(flat, shape)
     v = _inputs(axes, fixed, idx)
@@ -63,7 +63,7 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed):
     res = finger_on_texture(v["tip_radius"], v["spacing"], v["normal_load"],
                             work_of_adhesion=v.get("work_of_adhesion", DEFAULT_WORK_OF_ADHESION),
                             shear_strength=tau, shear_law=None if tau is not None else law,
-                            loss_fraction=v.get("loss_fraction", DEFAULT_LOSS_FRACTION),
+                            loss_fraction=v.get("loss_fraction", beta),
                             finger=finger)
     n = stop - start
     out = {f: np.broadcast_to(np.asarray(getattr(res, f), dtype=float), (n,)).copy()
@@ -83,7 +83,7 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed):
                                shear_law=None if tau is not None else law,
                                work_of_adhesion=v.get("work_of_adhesion",
                                                       DEFAULT_WORK_OF_ADHESION),
-                               loss_fraction=v.get("loss_fraction", DEFAULT_LOSS_FRACTION),
+                               loss_fraction=v.get("loss_fraction", beta),
                                finger=finger)
         out["friction_coefficient_p05"] = np.broadcast_to(band.p05, (n,)).copy()
         out["friction_coefficient_median"] = np.broadcast_to(band.median, (n,)).copy()
@@ -93,7 +93,7 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed):
 
 def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
           progress: bool = False, scheduler: str | None = None, samples: int = 0, seed=None,
-          finger: Fingerpad | str = "thesis-index", shear_law=None):
+          finger: Fingerpad | str = "thesis-index", shear_law=None, calibration=None):
     """Evaluate the chain on the outer product of ``axes`` (see the module docstring).
 
     Parameters
@@ -116,7 +116,10 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
     finger : Fingerpad or str
         The fingerpad.
     shear_law : ShearLaw, optional
-        Used when ``shear_strength`` is neither swept nor fixed; the best calibration otherwise.
+        Used when ``shear_strength`` is neither swept nor fixed; the calibration otherwise.
+    calibration : ModelCalibration, str or os.PathLike, optional
+        Calibration applied when no shear strength or law is given (a file from
+        ``tactile fit --output``; the default calibration otherwise).
 
     Returns
     -------
@@ -143,9 +146,13 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
         if v.ndim != 1 or v.size == 0:
             raise InputError(f"{k}: a sweep axis needs a non-empty 1-D list of values")
     fp = resolve_finger(finger)
-    law, provenance = shear_law, None
+    law, provenance, beta = shear_law, None, DEFAULT_LOSS_FRACTION
     if "shear_strength" not in axes and "shear_strength" not in fixed:
-        _, law, provenance = resolve_shear_law(None, shear_law)
+        _, law, cal = resolve_shear_law(None, shear_law, calibration=calibration,
+                                        loss_fraction=fixed.get("loss_fraction"))
+        if cal is not None:
+            provenance = cal.provenance
+            beta = cal.loss_fraction         # the beta the law was fitted with, unless given
     shape = tuple(v.size for v in axes.values())
     total = math.prod(shape)
     bounds = [(s, min(s + chunk_points, total)) for s in range(0, total, chunk_points)]
@@ -161,11 +168,11 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
         from tqdm import tqdm
 
         for s, e in tqdm(bounds, desc="tactile sweep", unit="chunk", disable=not progress):
-            store(*_chunk(axes, fixed, shape, s, e, law, fp, samples, seed))
+            store(*_chunk(axes, fixed, shape, s, e, law, fp, samples, seed, beta))
     else:
         import dask
 
-        tasks = [dask.delayed(_chunk)(axes, fixed, shape, s, e, law, fp, samples, seed)
+        tasks = [dask.delayed(_chunk)(axes, fixed, shape, s, e, law, fp, samples, seed, beta)
                  for s, e in bounds]
         if scheduler in ("threads", "processes", "synchronous", "single-threaded"):
             results = dask.compute(*tasks, scheduler=scheduler)

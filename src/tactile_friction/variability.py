@@ -159,7 +159,7 @@ def prediction_band(tip_radius, spacing, normal_load, *, samples: int = 1000, se
                     parameters=VARIABLE_INPUTS, shear_strength=None, shear_law=None,
                     work_of_adhesion=DEFAULT_WORK_OF_ADHESION,
                     loss_fraction=DEFAULT_LOSS_FRACTION,
-                    finger: Fingerpad | str = "thesis-index") -> Band:
+                    finger: Fingerpad | str = "thesis-index", calibration=None) -> Band:
     """Median and 5-95% band of mu over the population (Monte Carlo, reproducible with ``seed``).
 
     Parameters
@@ -179,9 +179,13 @@ def prediction_band(tip_radius, spacing, normal_load, *, samples: int = 1000, se
         Nominal values of the inputs that do not vary.
     finger : Fingerpad or str
         Nominal finger.
+    calibration : ModelCalibration, str or os.PathLike, optional
+        Calibration applied when no shear strength or law is given (a file from
+        ``tactile fit --output``; the default calibration otherwise).
     """
     fp = resolve_finger(finger)
-    tau, law, _ = resolve_shear_law(shear_strength, shear_law)
+    tau, law, _ = resolve_shear_law(shear_strength, shear_law, calibration=calibration,
+                                    loss_fraction=loss_fraction)
     draws = sample_inputs(samples, seed=seed, parameters=parameters, finger=fp)
     mu = friction_coefficient_draws(draws, tip_radius, spacing, normal_load, shear_law=law,
                                     shear_strength=tau, finger=fp,
@@ -195,7 +199,7 @@ def sensitivity(tip_radius, spacing, normal_load, *, base_samples: int = 256, se
                 parameters=VARIABLE_INPUTS, shear_strength=None, shear_law=None,
                 work_of_adhesion=DEFAULT_WORK_OF_ADHESION,
                 loss_fraction=DEFAULT_LOSS_FRACTION,
-                finger: Fingerpad | str = "thesis-index") -> list[dict]:
+                finger: Fingerpad | str = "thesis-index", calibration=None) -> list[dict]:
     """Sobol indices of mu at one texture and load (SALib), ranked by total effect.
 
     Parameters
@@ -206,7 +210,7 @@ def sensitivity(tip_radius, spacing, normal_load, *, base_samples: int = 256, se
         N of the Saltelli design (N (2D + 2) evaluations; a power of 2).
     seed : int
         Seed of the Sobol sequence scrambling.
-    parameters, shear_strength, shear_law, work_of_adhesion, loss_fraction, finger
+    parameters, shear_strength, shear_law, work_of_adhesion, loss_fraction, finger, calibration
         As for :func:`prediction_band`.
 
     Returns
@@ -219,7 +223,8 @@ def sensitivity(tip_radius, spacing, normal_load, *, base_samples: int = 256, se
     from SALib.sample import sobol as sobol_sample
 
     fp = resolve_finger(finger)
-    tau, law, _ = resolve_shear_law(shear_strength, shear_law)
+    tau, law, _ = resolve_shear_law(shear_strength, shear_law, calibration=calibration,
+                                    loss_fraction=loss_fraction)
     names = list(parameters)
     problem = {"num_vars": len(names), "names": names, "bounds": [[0.0, 1.0]] * len(names)}
     u = sobol_sample.sample(problem, base_samples, calc_second_order=False, seed=seed)

@@ -9,8 +9,8 @@ import numpy as np
 from ..friction import SHEAR_LAWS
 from ..units import InputError, as_si, parse_range
 
-__all__ = ["add_finger", "add_format", "add_law_parameters", "axis_values", "law_parameters",
-           "quantity", "quantity_or_range", "quantity_or_none"]
+__all__ = ["add_calibration", "add_finger", "add_format", "add_law_parameters", "axis_values",
+           "law_parameters", "quantity", "quantity_or_none", "quantity_or_range"]
 
 
 def quantity(text: str, flag: str, unit: str, **limits):
@@ -107,6 +107,19 @@ def add_finger(parser) -> None:
     parser.add_argument("--finger", default="thesis-index", metavar="PRESET|FILE",
                         help="fingerpad preset (default thesis-index) or a finger file (.toml) "
                              "from tactile finger-profile")
+
+
+def add_calibration(parser) -> None:
+    """The ``--calibration`` flag: a calibration file from ``tactile fit --output``.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The command's parser.
+    """
+    parser.add_argument("--calibration", metavar="FILE.json",
+                        help="calibration from 'tactile fit --output' (default: the law with the "
+                             "lowest leave-one-out error on the thesis's dry-skin textures)")
 
 
 def _flag(name: str) -> str:

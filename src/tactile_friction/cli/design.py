@@ -7,8 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ..friction import SHEAR_LAWS
 from ..units import InputError
-from ._args import add_finger, add_format, axis_values, quantity
+from ._args import add_calibration, add_finger, add_format, axis_values, quantity
 from ._output import emit_json, format_quantity, provenance, write_file
 
 __all__ = ["add_parsers", "run_design", "run_fit", "run_sweep", "run_variability"]
@@ -25,9 +26,14 @@ def run_fit(args) -> int:
     args : argparse.Namespace
         The parsed arguments, with ``argv`` (the command line after ``tactile``).
     """
-    from ..calibration import compare_laws, load_fit_data, parity_plot, thesis_fit_data
-    from ..friction import SHEAR_LAWS
-
+    from ..calibration import (
+        calibration_from_fit,
+        compare_laws,
+        load_fit_data,
+        parity_plot,
+        thesis_fit_data,
+        write_calibration_file,
+    )
     if args.data:
         data = load_fit_data(args.data, texture=args.texture, skin=args.skin)
         source = f"user data {args.data}"
@@ -44,14 +50,18 @@ def run_fit(args) -> int:
     if args.plot:
         write_file(args.plot, parity_plot(res))
         payload["plot"] = str(args.plot)
+    if args.output:
+        cal = calibration_from_fit(res, law=args.output_law, source=source)
+        write_calibration_file(args.output, cal, provenance=provenance(args.argv))
+        payload["output"] = {"path": str(args.output), **cal.as_json()}
     if args.format == "json":
         emit_json(payload, args.argv)
         return 0
     print(f"tactile fit: {len(data)} points from the {source}; finger {res.finger}")
     for lf in res.laws:
         params = ", ".join(f"{k} = {v:.4g} +- {se:.2g}" for k, (v, se) in lf.parameters.items())
-        print(f"  {lf.name:<9} {params}")
-        print(f"  {'':<9} RMSE {lf.rmse:.3f}; leave-one-out mean |error| "
+        print(f"  {lf.name:<14} {params}")
+        print(f"  {'':<14} RMSE {lf.rmse:.3f}; leave-one-out mean |error| "
               f"{lf.loo_mean_abs_relative_error:.1%}" + ("  <- best" if lf.name == res.best
                                                         else ""))
     print("  points (measured -> fitted, best law):")
@@ -61,6 +71,9 @@ def run_fit(args) -> int:
         print(f"    {lab:<28} {m:.3f} -> {p:.3f} (left out: {lo:.3f})")
     if args.plot:
         print(f"  plot: {args.plot}")
+    if args.output:
+        print(f"  calibration ({payload['output']['shear_law']}): {args.output} (use: tactile "
+              f"predict --calibration {args.output})")
     return 0
 
 
@@ -105,7 +118,7 @@ def run_sweep(args) -> int:
     axes, fixed = _sweep_axes(args)
     ds = sweep(axes, fixed, chunk_points=args.chunk_points, progress=args.progress or None,
                scheduler=args.scheduler, samples=args.samples, seed=args.seed,
-               finger=args.finger)
+               finger=args.finger, calibration=args.calibration)
     ds.attrs.update(provenance(args.argv))
     out = Path(args.output)
     with atomic_path(out) as tmp:
@@ -173,7 +186,8 @@ def run_design(args) -> int:
         skin=args.skin, tip_radius_range=_bounds(args.tip_radius, "--tip-radius"),
         spacing_range=_bounds(args.spacing, "--spacing"),
         asperity_height_range=_bounds(args.asperity_height, "--asperity-height"),
-        grid=args.grid, samples=args.samples, seed=args.seed, top=args.top, finger=args.finger)
+        grid=args.grid, samples=args.samples, seed=args.seed, top=args.top, finger=args.finger,
+        calibration=args.calibration)
     payload = {"designs": [vars(d) for d in designs], "target": target,
                "inputs": {"normal_load": normal_load, "skin": args.skin, "samples": args.samples,
                           "seed": args.seed}}
@@ -223,7 +237,7 @@ def run_variability(args) -> int:
     f = float(quantity(args.load, "--load", "N"))
     w = skin_condition(args.skin).work_of_adhesion
     band = prediction_band(r, s, f, samples=args.samples, seed=args.seed, work_of_adhesion=w,
-                           finger=args.finger)
+                           finger=args.finger, calibration=args.calibration)
     payload = {"friction_coefficient_median": band.median, "friction_coefficient_p05": band.p05,
                "friction_coefficient_p95": band.p95, "samples": args.samples,
                "seed": args.seed, "varied": list(band.parameters),
@@ -231,7 +245,7 @@ def run_variability(args) -> int:
     if args.sensitivity:
         payload["sensitivity"] = sensitivity(r, s, f, base_samples=args.base_samples,
                                              seed=args.seed, work_of_adhesion=w,
-                                             finger=args.finger)
+                                             finger=args.finger, calibration=args.calibration)
     if args.format == "json":
         emit_json(payload, args.argv)
         return 0
@@ -261,12 +275,17 @@ def _add_fit(sub) -> None:
     fi.add_argument("--skin", default="normal", help="skin state of points without one")
     fi.add_argument("--thesis-skins", default="normal",
                     help="bundled skin states to fit: normal (default) or normal,damp")
-    fi.add_argument("--laws", help="comma list (default: constant,pressure,viscous)")
+    fi.add_argument("--laws", help="comma list of laws (default: all, "
+                                   f"{','.join(SHEAR_LAWS)})")
     fi.add_argument("--also", nargs="*", default=[],
                     choices=("loss_fraction", "work_of_adhesion"),
                     help="also fit these (a work of adhesion per skin state)")
     add_finger(fi)
     fi.add_argument("--plot", metavar="FILE.png", help="measured against fitted, per law")
+    fi.add_argument("--output", metavar="FILE.json",
+                    help="write the calibration (the best law, or --output-law) for "
+                         "--calibration in predict, sweep, variability, design and validate")
+    fi.add_argument("--output-law", metavar="NAME", help="the law written by --output")
     add_format(fi)
     fi.set_defaults(run=run_fit)
 
@@ -295,6 +314,7 @@ def _add_sweep(sub) -> None:
                     help="Monte Carlo draws per point for a 5-95%% band of mu (default 0)")
     sw.add_argument("--seed", type=int, default=None)
     add_finger(sw)
+    add_calibration(sw)
     sw.add_argument("--progress", action="store_true")
     add_format(sw)
     sw.set_defaults(run=run_sweep)
@@ -319,6 +339,7 @@ def _add_design(sub) -> None:
     de.add_argument("--seed", type=int, default=0)
     de.add_argument("--top", type=int, default=10)
     add_finger(de)
+    add_calibration(de)
     add_format(de)
     de.set_defaults(run=run_design)
 
@@ -338,6 +359,7 @@ def _add_variability(sub) -> None:
     va.add_argument("--sensitivity", action="store_true")
     va.add_argument("--base-samples", type=int, default=256)
     add_finger(va)
+    add_calibration(va)
     add_format(va)
     va.set_defaults(run=run_variability)
 

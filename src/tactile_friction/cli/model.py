@@ -6,6 +6,7 @@ import numpy as np
 
 from ..units import InputError, parse_range
 from ._args import (
+    add_calibration,
     add_finger,
     add_format,
     add_law_parameters,
@@ -47,7 +48,7 @@ def _predict_inputs(args) -> dict:
                 loss_fraction=quantity_or_none(args.loss_fraction, "--loss-fraction", "",
                                                minimum=0.0, maximum=1.0, min_inclusive=True),
                 finger=args.finger, deformation_load=args.deformation_load,
-                **law_parameters(args))
+                calibration=args.calibration, **law_parameters(args))
 
 
 def _population_band(d: dict, args) -> dict:
@@ -59,7 +60,8 @@ def _population_band(d: dict, args) -> dict:
                            shear_strength=inp.get("shear_strength")
                            if inp["shear_law"] == "constant" else None,
                            work_of_adhesion=inp["work_of_adhesion"],
-                           loss_fraction=inp["loss_fraction"], finger=args.finger)
+                           loss_fraction=inp["loss_fraction"], finger=args.finger,
+                           calibration=args.calibration)
     return {"median": float(band.median), "p05": float(band.p05), "p95": float(band.p95),
             "samples": args.samples, "seed": args.seed, "varied": list(band.parameters)}
 
@@ -329,6 +331,7 @@ def _add_predict(sub) -> None:
     p.add_argument("--loss-fraction", metavar="NUMBER", help="viscoelastic loss fraction beta "
                                                             "(default 0.55)")
     add_finger(p)
+    add_calibration(p)
     p.add_argument("--samples", type=int, default=0,
                    help="Monte Carlo draws for a population band (median, 5-95%%) of mu")
     p.add_argument("--seed", type=int, default=None, help="seed of the Monte Carlo draws")

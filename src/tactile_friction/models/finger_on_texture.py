@@ -212,7 +212,7 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         tau = check_array(shear_strength, "shear_strength", "Pa", min_inclusive=True)
         tau = np.broadcast_to(tau, np.broadcast_shapes(np.shape(tau), real_area.shape))
     else:
-        tau = law.evaluate(real_area, f)
+        tau = law.evaluate(real_area, f, adhesive_load=f_app)
     f_adh_fr = tau * real_area                                                   # Eq 2.3
     f_def = 0.1875 * beta * rel * (f if deformation_load == "applied" else f_app)  # Eq 2.4
     f_mu = f_adh_fr + f_def                                                      # Eq 3.9
