@@ -113,6 +113,11 @@ def test_provenance_is_written_the_same_way_everywhere(tmp_path):
     assert run("finger-profile", "--inkpad", str(ink), "--output", str(toml)).returncode == 0
     finger = tomllib.loads(toml.read_text())
     stdout = json.loads(run("presets", "--format", "json").stdout)
+    csv_heads = [(tmp_path / "out" / "strokes.csv").read_text().splitlines()[:2],
+                 rec.read_text().splitlines()[1:3]]     # after the 'simulated by' line
+    for head, command in zip(csv_heads, ("tactile analyze", "tactile simulate"), strict=True):
+        assert head[0] == f"# tactile-friction {tf.__version__}", head
+        assert head[1].startswith(f"# command: {command}")
     for doc, command in ((analysis, "tactile analyze"), (truth, "tactile simulate"),
                          (attrs, "tactile sweep"), (finger, "tactile finger-profile"),
                          (stdout, "tactile presets")):

@@ -33,7 +33,8 @@ def test_analyze_json_csv_and_outputs(tmp_path):
     assert d["files"][0]["strokes"][1]["stick_slip_events"] >= 3
     assert d["repeats"]["friction_coefficient"] and "levels_off_at" in d["repeats"]
     assert [open(f, "rb").read() for f in files] == before              # inputs untouched
-    rows = list(csv.DictReader(open(tmp_path / "out" / "strokes.csv")))
+    rows = list(csv.DictReader(line for line in open(tmp_path / "out" / "strokes.csv")
+                               if not line.startswith("#")))
     assert len(rows) == 12
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
         "analysis.json", "rec0.png", "rec1.png", "rec2.png", "strokes.csv"]

@@ -20,8 +20,8 @@ import numpy as np
 from .. import __version__
 from ..fileio import write_atomic
 
-__all__ = ["emit_json", "format_quantity", "jsonable", "provenance", "table", "use_agg_backend",
-           "write_file", "write_json_file"]
+__all__ = ["emit_json", "format_quantity", "jsonable", "provenance", "provenance_comment",
+           "table", "use_agg_backend", "write_file", "write_json_file"]
 
 
 def provenance(argv: Sequence[str]) -> dict[str, str]:
@@ -65,6 +65,18 @@ def jsonable(value):
 
 def _json_text(payload: dict, argv: Sequence[str]) -> str:
     return json.dumps(jsonable({**payload, **provenance(argv)}), indent=2, allow_nan=False) + "\n"
+
+
+def provenance_comment(argv: Sequence[str]) -> str:
+    """The provenance as the ``#`` lines that head every CSV output (readers skip them).
+
+    Parameters
+    ----------
+    argv : sequence of str
+        The command-line arguments after ``tactile``.
+    """
+    p = provenance(argv)
+    return f"# tactile-friction {p['version']}\n# command: {p['command']}\n"
 
 
 def emit_json(payload: dict, argv: Sequence[str]) -> None:

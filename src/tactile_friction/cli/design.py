@@ -10,7 +10,7 @@ import numpy as np
 from ..friction import SHEAR_LAWS
 from ..units import InputError
 from ._args import add_calibration, add_finger, add_format, axis_values, quantity
-from ._output import emit_json, format_quantity, provenance, write_file
+from ._output import emit_json, format_quantity, provenance, provenance_comment, write_file
 
 __all__ = ["add_parsers", "run_design", "run_fit", "run_sweep", "run_variability"]
 
@@ -125,7 +125,8 @@ def run_sweep(args) -> int:
         ds.to_netcdf(tmp, engine="scipy", encoding={"valid": {"dtype": "int8"}})
     written = [str(out)]
     if args.csv:
-        write_file(args.csv, ds.to_dataframe().reset_index().to_csv(index=False))
+        write_file(args.csv, provenance_comment(args.argv)
+                   + ds.to_dataframe().reset_index().to_csv(index=False))
         written.append(str(args.csv))
     dims = [d for d in ds.dims if ds.sizes[d] > 1]
     if args.plot and len(dims) >= 2:

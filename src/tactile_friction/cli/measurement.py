@@ -11,7 +11,7 @@ import numpy as np
 
 from ..units import InputError, as_si
 from ._args import add_format
-from ._output import emit_json, provenance, write_file, write_json_file
+from ._output import emit_json, provenance, provenance_comment, write_file, write_json_file
 
 __all__ = ["add_parsers", "run_analyze", "run_finger_profile", "run_indentation",
            "run_simulate"]
@@ -126,7 +126,7 @@ def run_analyze(args) -> int:
         for rec, an in zip(recordings, analyses, strict=True):
             png = plot_recording(rec, an, aopts.min_normal_load)
             write_file(out / (Path(rec.path).stem + ".png"), png)
-        write_file(out / "strokes.csv", _csv_text(analyses))
+        write_file(out / "strokes.csv", provenance_comment(args.argv) + _csv_text(analyses))
         write_json_file(out / "analysis.json", payload, args.argv)
     if args.format == "json":
         emit_json(payload, args.argv)
@@ -307,7 +307,9 @@ def run_simulate(args) -> int:
                              friction_coefficient=float(as_si(args.friction, "--friction", "")),
                              normal_load=float(as_si(args.load, "--load", "N")),
                              stick_slip_strokes=stick, seed=args.seed)
-    sim.write_csv(args.output, force_unit=args.force_unit)
+    p = provenance(args.argv)
+    sim.write_csv(args.output, force_unit=args.force_unit,
+                  comment=f"tactile-friction {p['version']}\ncommand: {p['command']}")
     truth = Path(args.output).with_suffix(".truth.json")
     write_json_file(truth, {"towards": sim.towards, "strokes": [vars(s) for s in sim.strokes]},
                     args.argv)

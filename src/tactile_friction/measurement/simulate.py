@@ -51,7 +51,8 @@ class SimulatedRecording:
     sample_rate: float
     towards: str                   # the sensor axis the finger moves along towards the body
 
-    def write_csv(self, path, *, force_unit: str = "N", with_position: bool = False):
+    def write_csv(self, path, *, force_unit: str = "N", with_position: bool = False,
+                  comment: str = ""):
         """Write the recording as a canonical CSV (whole or not at all).
 
         Parameters
@@ -62,6 +63,8 @@ class SimulatedRecording:
             Unit the forces are written in: ``N`` or ``mN``.
         with_position : bool
             Whether to add the sliding position column (in mm).
+        comment : str
+            Text written as ``#`` lines above the header (the provenance).
 
         Returns
         -------
@@ -73,7 +76,8 @@ class SimulatedRecording:
         return write_recording(path, self.time, self.fx, self.fy, self.fz,
                                position=self.position if with_position else None,
                                force_unit=force_unit,
-                               comment="simulated by tactile_friction.measurement.simulate")
+                               comment="simulated by tactile_friction.measurement.simulate"
+                               + (f"\n{comment}" if comment else ""))
 
 
 def _smoothstep(x):
