@@ -1,9 +1,10 @@
 """Every pure physics function, object method and model chain on scalar, array and NaN input.
 
 Pure functions and the objects' array methods (pvlib style): a scalar gives a scalar, an array
-broadcasts, NaN gives NaN in its element. Model chains: the same, and the NaN element is marked
-invalid with a warning naming the parameter while the finite elements keep their values and
-validity. Objects reject NaN in their fields with an error naming the field.
+broadcasts, NaN gives NaN in its element, infinity raises. Model chains: the same, and a NaN or
+infinite element (+inf, -inf) gives NaN results in that element, marked invalid with a warning
+naming the parameter, while the finite elements keep their values and validity; a finite value
+out of range still raises. Objects reject NaN in their fields with an error naming the field.
 """
 
 import dataclasses
@@ -13,6 +14,8 @@ import pytest
 
 from tactile_friction import contact, friction
 from tactile_friction.bodies import Fingerpad, SkinCondition, Texture, finger_preset
+from tactile_friction.contact.hertz import hertz_indentation_from_contact_radius
+from tactile_friction.contact.jkr import jkr_indentation_from_contact_radius
 from tactile_friction.friction import PressureDependentShear
 from tactile_friction.models import scaling
 from tactile_friction.models.ball_on_texture import (
@@ -76,6 +79,10 @@ CASES = [
     (contact.apparent_load, (1e-4, 1e-5), {}),
     (contact.jkr_contact_radius, (5e-6, 1e-4, 1e8, 0.02), {}),
     (contact.jkr_indentation, (5e-6, 1e-4, 1e8, 0.02), {}),
+    (jkr_indentation_from_contact_radius, (5e-6, 1e-6, 1e-4, 2e-3), {}),
+    (_named("jkr_indentation_from_contact_radius-load",
+            lambda f: jkr_indentation_from_contact_radius(5e-6, 1e-6, f, 2e-3)), (1e-4,), {}),
+    (hertz_indentation_from_contact_radius, (5e-6, 1e-6), {}),
     (contact.jkr_zero_load_contact_radius, (5e-6, 1e8, 0.02), {}),
     (contact.jkr_load_from_contact_radius, (5e-6, 1e-6, 1e8, 0.02), {}),
     (contact.jkr_critical_contact_radius, (5e-6, 1e8, 0.02), {}),
@@ -196,8 +203,12 @@ def _fields(res):
     return {f.name: getattr(res, f.name) for f in dataclasses.fields(res) if f.name != "inputs"}
 
 
+NON_FINITE = [np.nan, np.inf, -np.inf]
+
+
+@pytest.mark.parametrize("bad", NON_FINITE, ids=["nan", "inf", "-inf"])
 @pytest.mark.parametrize("chain, name, value, elementwise", CHAINS, ids=CHAIN_IDS)
-def test_chain_scalar_array_nan(chain, name, value, elementwise):
+def test_chain_scalar_array_non_finite(chain, name, value, elementwise, bad):
     scalar = chain(**{name: value})
     for key, v in _fields(scalar).items():
         assert np.ndim(v) == 0, key
@@ -205,13 +216,13 @@ def test_chain_scalar_array_nan(chain, name, value, elementwise):
     assert all(isinstance(w, str) for w in scalar.warnings)
 
     finite = chain(**{name: np.array([value, value * 1.01])})
-    res = chain(**{name: np.array([value, value * 1.01, np.nan])})
+    res = chain(**{name: np.array([value, value * 1.01, bad])})
     assert np.shape(res.friction_coefficient) == (3,) and np.shape(res.valid) == (3,)
-    # the NaN element: NaN result, invalid, a warning naming the parameter
+    # the non-finite element: NaN result, invalid, a warning naming the parameter
     assert np.isnan(res.friction_coefficient[2])
     assert not res.valid[2]
     assert f"invalid: {name} is not finite" in res.warnings[2]
-    # the finite elements: the values and validity they have without the NaN element
+    # the finite elements: the values and validity they have without the non-finite element
     for key, v in _fields(res).items():
         if np.ndim(v) == 1:
             np.testing.assert_allclose(v[:2], _fields(finite)[key], rtol=1e-12, err_msg=key)
@@ -225,12 +236,45 @@ def test_chain_scalar_array_nan(chain, name, value, elementwise):
         assert res.valid[0] == scalar.valid and res.warnings[0] == scalar.warnings
 
 
+@pytest.mark.parametrize("bad", [np.inf, -np.inf], ids=["inf", "-inf"])
+@pytest.mark.parametrize("chain, name, value, elementwise", CHAINS, ids=CHAIN_IDS)
+def test_a_scalar_infinite_chain_input_is_flagged_not_raised(chain, name, value, elementwise,
+                                                             bad):
+    res = chain(**{name: bad})
+    assert np.isnan(res.friction_coefficient) and res.valid is False
+    assert f"invalid: {name} is not finite" in res.warnings
+
+
+@pytest.mark.parametrize("chain, name, value", [
+    (_finger, "normal_load", -1.0), (_finger, "loss_fraction", 1.5), (_ball, "spacing", 0.0),
+    (_ball, "shear_strength", -1.0), (_probe, "normal_load", -0.5)],
+    ids=["finger-normal_load", "finger-loss_fraction", "ball-spacing", "ball-shear_strength",
+         "probe-normal_load"])
+def test_a_finite_chain_input_out_of_range_still_raises(chain, name, value):
+    with pytest.raises(InputError, match=rf"^{name} = {value:g}"):
+        chain(**{name: np.array([np.inf, value, np.nan])})
+
+
+def test_the_pure_functions_still_refuse_infinity():
+    with pytest.raises(InputError, match="^normal_load = inf"):
+        contact.hertz_contact_radius(1e-3, np.array([1.0, np.inf]), 1e5)
+    with pytest.raises(InputError, match="^real_contact_area = inf"):
+        friction.adhesion_friction_force(2e6, np.array([1e-7, np.inf]))
+
+
 def test_each_non_finite_parameter_is_named_once():
-    res = _finger(normal_load=np.array([1.0, np.nan]), spacing=np.array([np.nan, np.nan]))
+    res = _finger(normal_load=np.array([1.0, np.nan]), spacing=np.array([np.nan, np.inf]))
     assert res.warnings == [["invalid: spacing is not finite"],
                             ["invalid: spacing is not finite",
                              "invalid: normal_load is not finite"]]
     assert not any(res.valid)
+
+
+def test_an_infinite_probe_load_is_kept_in_the_normal_load_field():
+    res = _probe(normal_load=np.array([0.2, np.inf, 1.0, 2.0]))
+    assert res.normal_load[1] == np.inf and np.isnan(res.friction_force[1])
+    assert res.warnings[1] == ["invalid: normal_load is not finite"]
+    assert np.isfinite(res.exponent_n)       # fitted over the three finite loads
 
 
 def test_a_shear_law_is_not_blamed_for_a_nan_load():

@@ -11,12 +11,38 @@ from html.parser import HTMLParser
 import numpy as np
 import pytest
 
+import tactile_friction as tf
 from tactile_friction import cli
+from tactile_friction.bodies import PROBE_CASES, skin_condition
+from tactile_friction.calibration import (
+    best_calibration,
+    held_out_calibration,
+    read_calibration_file,
+    thesis_fit_data,
+    write_calibration_file,
+)
 from tactile_friction.data import read_table
-from tactile_friction.report import CheckSpec, Computed, all_checks, literature_points, run_checks
+from tactile_friction.friction import SHEAR_LAWS
+from tactile_friction.models.probe_on_skin import probe_on_forearm
+from tactile_friction.report import (
+    SECTIONS,
+    CheckSpec,
+    Computed,
+    all_checks,
+    held_out_error,
+    literature_points,
+    run_checks,
+    summary_line,
+)
 from tactile_friction.report.checks import registry
+from tactile_friction.report.checks.probe import (
+    PROBE_CALIBRATION,
+    PROBE_LOSS_FRACTION,
+    PROBE_SHEAR_STRENGTH,
+)
 from tactile_friction.report.figures import FIGURES
 from tactile_friction.report.published import Published, published_for
+from tactile_friction.skin import skin_preset
 
 from .reference import TABLE_2_1, THESIS_FINGER, eq_2_9_literal
 
@@ -59,18 +85,6 @@ def tau_sample(name, beta=0.55):
     return (MEASURED_DRY[name] - 3 / 16 * beta * rel) / area
 
 
-def tau_default():
-    xs = np.array([texture_closed_form(*TEXTURES[t])[0] for t in TEXTURES])
-    ys = np.array([MEASURED_DRY[t] - 3 / 16 * 0.55 * texture_closed_form(*TEXTURES[t])[1]
-                   for t in TEXTURES])
-    return float(np.sum(xs * ys) / np.sum(xs**2))
-
-
-def mu_model(name, w):
-    area, rel, _, _ = texture_closed_form(*TEXTURES[name], w=w)
-    return tau_default() * area + 3 / 16 * 0.55 * rel
-
-
 def lit_expected(point_id):
     p = {q.id: q for q in literature_points()}[point_id]
     layers = WET if "wet" in p.tissue else DRY
@@ -111,8 +125,6 @@ EXPECTED = {
 }
 for _t in TEXTURES:
     EXPECTED[f"texture.tau-{_t}"] = lambda t=_t: tau_sample(t) / 1e6
-    EXPECTED[f"texture.mu-dry-{_t}"] = lambda t=_t: mu_model(t, 0.02)
-    EXPECTED[f"texture.mu-damp-{_t}"] = lambda t=_t: mu_model(t, 0.1)
 for _p in literature_points():
     EXPECTED[f"literature.{_p.id}"] = lambda i=_p.id: lit_expected(i)
 
@@ -126,6 +138,9 @@ BOUNDS = {
     "probe.n-cleaned-case4": (0.93, 1.29), "probe.n-cleaned-case6": (0.93, 1.29),
     "paperD.texture-exponent-min": (-1.0, 0.3), "paperD.texture-exponent-max": (-1.0, 0.3),
 }
+# Predictions of the default model: equal to tactile_friction.predict with the calibration each
+# reports (test_prediction_checks_equal_predict), and bounded by physics here.
+BOUNDS.update({f"texture.mu-{s}-{t}": (0.1, 2.0) for s in ("dry", "damp") for t in TEXTURES})
 
 
 @pytest.fixture(scope="module")
@@ -143,7 +158,7 @@ def test_every_check_computed_value(spec, results):
         lo, hi = BOUNDS[spec.id]
         assert lo <= r.computed <= hi
     assert r.note and r.published.source and r.unit
-    if r.published.rule != "band":
+    if r.published.rule not in ("band", "above"):
         assert r.agrees == r.published.agrees(r.computed)
 
 
@@ -153,8 +168,10 @@ def test_known_agreements_and_disagreements(results):
                 "finger.ridge-ratio", "paperD.C_adh", "paperD.C_def", "paperD.E-min",
                 "paperA.tensile-stress", "paperA.von-mises", "texture.tau-R2-L20"):
         assert results[cid].agrees, cid
-    for cid in ("skin.ch23-meso-constant", "texture.mu-damp-R5-L20", "literature.yuan-dry-1"):
+    for cid in ("skin.ch23-meso-constant", "texture.mu-damp-R5-L20", "literature.delalleau"):
         assert not results[cid].agrees, cid
+    # isolated stratum corneum lies above the in vivo band, as Paper B states
+    assert results["literature.yuan-dry-1"].agrees
 
 
 class _Collector(HTMLParser):
@@ -190,14 +207,37 @@ def test_report_builds_parses_and_holds_every_figure(tmp_path, capsys):
     assert "tactile validate --output" in html and "tactile-friction" in html
     payload = json.loads((tmp_path / "out" / "validation.json").read_text())
     assert len(payload["checks"]) == len(CHECKS)
-    keys = {"id", "description", "published", "computed", "unit", "agrees", "note"}
+    keys = {"id", "description", "section", "published", "computed", "unit", "agrees", "note"}
     assert all(keys <= set(c) for c in payload["checks"])
     assert payload["agrees"] == (code == 0)
+    assert payload["agrees"] == all(c["agrees"] for c in payload["checks"]
+                                    if c["section"] == "reproduction")
+    # the three sections, the score first, in the table output and in the HTML
     out = capsys.readouterr().out
-    assert f"of {len(CHECKS)} checks agree" in out
+    line = summary_line(run_checks())
+    assert out.splitlines()[0] == f"tactile validate: {line}"
+    assert payload["summary"] == line
+    assert html.index(line) < html.index("<h1>")
+    for section in SECTIONS:
+        assert f'<h2 id="{section}">' in html
+    # the load exponents of every law, and what the model cannot compute
+    laws = payload["load_exponents"]["laws"]
+    assert [row["law"] for row in laws] == list(SHEAR_LAWS)
+    assert sum(row["default"] for row in laws) == 1
+    assert payload["load_exponents"]["smooth"]["computed"] is None
+    assert any("smooth" in m["what"] for m in payload["not_computed"])
+    assert any(m["what"].startswith("TPU") for m in payload["not_computed"])
 
 
-def test_exit_status_and_json(tmp_path, capsys):
+@pytest.fixture
+def no_figures(monkeypatch):
+    """Skip rendering the figures (about 7 s) where a test is about statuses and JSON."""
+    import tactile_friction.report.figures as figures
+
+    monkeypatch.setattr(figures, "render_all", lambda **kwargs: [])
+
+
+def test_exit_status_and_json(tmp_path, capsys, no_figures):
     agreeing = "skin.modulus-1um,finger.alpha"
     assert cli.main(["validate", "--only", agreeing, "--output", str(tmp_path),
                      "--format", "json"]) == 0
@@ -206,20 +246,20 @@ def test_exit_status_and_json(tmp_path, capsys):
     assert d["agrees"] is True and "version" in d
 
 
-def test_deliberately_wrong_published_value_exits_1(tmp_path, capsys, monkeypatch):
+def test_deliberately_wrong_published_value_exits_1(tmp_path, capsys, monkeypatch, no_figures):
     specs = [dataclasses.replace(c, published=dataclasses.replace(c.published, value=2.75))
              if c.id == "finger.alpha" else c for c in CHECKS]
     # all_checks() builds its list from this cache, however the CLI imports it
     monkeypatch.setattr(registry, "_assembled", lambda: tuple(specs))
     assert cli.main(["validate", "--only", "finger.alpha", "--output", str(tmp_path)]) == 1
     out = capsys.readouterr().out
-    assert "finger.alpha" in out and "do not agree" in out
+    assert "finger.alpha" in out and "1 reproduction check does not agree" in out
 
 
 def test_nothing_written_when_rendering_fails(tmp_path, monkeypatch, capsys):
     import tactile_friction.report.figures as figures
 
-    def boom(progress=None):
+    def boom(**kwargs):
         raise RuntimeError("render failed")
 
     monkeypatch.setattr(figures, "render_all", boom)
@@ -326,3 +366,165 @@ def test_importing_the_report_reads_no_table():
                          check=True).stdout.split()
     hits0, misses0, hits1, misses1 = map(int, out)
     assert (hits1, misses1) == (hits0, misses0)
+
+
+# -- the three sections ---------------------------------------------------------------------------
+
+#: The section of every check (docs/validation.md records why).
+PREDICTION_IDS = ({"probe.n-min", "probe.n-max", "probe.n-hydrated-case5",
+                   "probe.n-hydrated-case7", "probe.n-cleaned-case4", "probe.n-cleaned-case6",
+                   "paperD.texture-exponent-min", "paperD.texture-exponent-max"}
+                  | {f"texture.mu-{s}-{t}" for s in ("dry", "damp") for t in TEXTURES}
+                  | {f"literature.{p.id}" for p in literature_points() if p.in_vivo})
+CONTEXT_IDS = ({"skin.ch23-meso-constant", "skin.ch23-macro-constant"}
+               | {f"literature.{p.id}" for p in literature_points() if not p.in_vivo})
+
+
+def expected_section(check_id: str) -> str:
+    if check_id in PREDICTION_IDS:
+        return "prediction"
+    return "context" if check_id in CONTEXT_IDS else "reproduction"
+
+
+def test_every_check_has_its_section(results):
+    assert {r.section for r in results.values()} == set(SECTIONS)
+    for cid, r in results.items():
+        assert r.section == expected_section(cid), cid
+        if r.section == "prediction":
+            assert isinstance(r.held_out, bool) and r.calibration, cid
+            assert r.relative_error is not None and np.isfinite(r.relative_error), cid
+            assert r.measured is not None, cid
+        else:
+            assert r.held_out is None and r.calibration is None, cid
+    counts = {s: sum(r.section == s for r in results.values()) for s in SECTIONS}
+    assert counts == {"reproduction": 30, "prediction": 32, "context": 9}
+
+
+def _rebuilt_calibration(r):
+    """The calibration a texture or Paper D prediction reports, rebuilt independently."""
+    if r.id.startswith("texture.mu-dry-"):
+        labels = [lab.split()[0] for lab in thesis_fit_data().labels]
+        return held_out_calibration(labels.index(r.inputs["texture"]))
+    return best_calibration()
+
+
+def test_prediction_checks_equal_predict(results):
+    """The report and predict use the same model: each prediction check is predict (or the
+    probe chain, or Eq 2.9 for a literature modulus) run with the calibration it reports."""
+    cases = {c.case: c for c in PROBE_CASES}
+    for r in results.values():
+        if r.section != "prediction":
+            continue
+        if r.id.startswith(("texture.", "paperD.")):
+            cal = _rebuilt_calibration(r)
+            assert r.calibration == cal.provenance, r.id
+            res = tf.predict(**r.inputs, calibration=cal)
+            mu = np.asarray(res.friction_coefficient, dtype=float)
+            if r.id.startswith("paperD."):
+                f = np.asarray(r.inputs["normal_load"])
+                expected = np.polyfit(np.log(f), np.log(mu), 1)[0]
+            else:
+                expected = float(mu)
+            assert r.computed == pytest.approx(expected, rel=1e-12, abs=1e-12), r.id
+        elif r.id.startswith("probe."):
+            assert r.calibration == PROBE_CALIBRATION and r.inputs is None
+            exponents = []
+            for c in cases.values():
+                res = probe_on_forearm(c.probe_radius, np.geomspace(c.load_min, c.load_max, 30),
+                                       shear_strength=PROBE_SHEAR_STRENGTH,
+                                       loss_fraction=PROBE_LOSS_FRACTION,
+                                       work_of_adhesion=skin_condition(c.skin).work_of_adhesion)
+                exponents.append(res.exponent_n)
+            assert r.computed == pytest.approx(min(exponents) if r.id == "probe.n-min" else
+                                               max(exponents) if r.id == "probe.n-max" else
+                                               exponents[int(r.id[-1]) - 1], rel=1e-12), r.id
+        else:
+            p = {q.id: q for q in literature_points()}[r.id.split(".", 1)[1]]
+            skin = skin_preset("forearm-wet" if "wet" in p.tissue else "forearm-dry")
+            assert r.computed == pytest.approx(float(skin.effective_modulus(p.length_scale))
+                                               / 1e3, rel=1e-12)
+            assert r.measured == p.modulus / 1e3
+
+
+def test_held_out_and_relative_errors(results):
+    preds = [r for r in results.values() if r.section == "prediction"]
+    assert all(r.held_out for r in preds), "with the default calibration every point is held out"
+    for r in preds:
+        if r.published.rule == "greater":
+            assert r.relative_error == (0.0 if r.computed > r.measured
+                                        else (r.computed - r.measured) / abs(r.measured))
+            assert r.in_range == (r.computed > r.measured)
+        else:
+            assert r.relative_error == pytest.approx((r.computed - r.measured) / abs(r.measured))
+    errors = [abs(r.relative_error) for r in preds if r.held_out]
+    assert held_out_error(list(results.values())) == pytest.approx(np.mean(errors), rel=1e-12)
+    # the dry textures: error in units of the printed SD (20% of the mean)
+    dry = results["texture.mu-dry-R5-L50"]
+    assert dry.error_in_sd == pytest.approx((dry.computed - 0.38) / (0.2 * 0.38))
+    assert "without R5-L50" in dry.calibration
+    # the smallest / largest of several predictions against the same end of the printed range
+    assert results["paperD.texture-exponent-min"].measured == -0.83
+    assert results["paperD.texture-exponent-max"].measured == -0.65
+    assert results["probe.n-min"].measured == 0.67 and results["probe.n-max"].measured == 1.11
+    assert results["paperD.texture-exponent-min"].in_range is False
+
+
+def test_json_keys_of_the_sections(results):
+    payload = tf.report.report_payload(list(results.values()))
+    assert payload["held_out_error"] == pytest.approx(held_out_error(list(results.values())))
+    assert set(payload["sections"]) == set(SECTIONS)
+    for c in payload["checks"]:
+        assert c["section"] in SECTIONS
+        if c["section"] == "prediction":
+            assert isinstance(c["held_out"], bool) and c["calibration"]
+            assert "relative_error" in c and "measured" in c
+        else:
+            assert "held_out" not in c
+    assert any("error_in_sd" in c for c in payload["checks"])
+    assert any("in_range" in c for c in payload["checks"])
+
+
+@pytest.mark.parametrize(("only", "status"), [
+    ("skin.modulus-1um,texture.mu-damp-R5-L20", 0),     # a prediction fails: not the status
+    ("finger.alpha,skin.ch23-meso-constant", 0),         # a context check fails: not the status
+    ("finger.alpha,texture.mu-def-min", 1),              # a reproduction fails
+])
+def test_exit_status_follows_the_reproduction_checks(only, status, tmp_path, capsys,
+                                                    no_figures):
+    assert cli.main(["validate", "--only", only, "--output", str(tmp_path),
+                     "--format", "json"]) == status
+    d = json.loads(capsys.readouterr().out)
+    assert d["agrees"] == (status == 0)
+    assert "held_out_error" in d
+
+
+def test_reproduction_does_not_use_the_default_calibration(monkeypatch):
+    """Reproduction checks use the thesis's formulas whatever the shipped defaults become."""
+    import tactile_friction.api as api
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("a reproduction check used the default model")
+
+    monkeypatch.setattr(api, "resolve_shear_law", refuse)
+    specs = [c for c in CHECKS if c.section == "reproduction"]
+    assert all(r.section == "reproduction" for r in run_checks(specs))
+
+
+def test_a_given_calibration_is_used_and_not_held_out(tmp_path):
+    path = write_calibration_file(tmp_path / "cal.json", best_calibration())
+    cal = read_calibration_file(path)
+    specs = [c for c in CHECKS if c.id.startswith(("texture.mu-dry", "texture.mu-damp", "paperD.texture"))]
+    results = {r.id: r for r in run_checks(specs, calibration=cal)}
+    for r in results.values():
+        assert r.calibration == cal.provenance and str(path) in r.calibration
+        assert r.held_out is (r.id.startswith("paperD.")), r.id
+        res = tf.predict(**r.inputs, calibration=cal)
+        if r.id.startswith("texture."):
+            assert r.computed == pytest.approx(float(res.friction_coefficient), rel=1e-12)
+    assert "not counted as held out" in results["texture.mu-dry-R5-L20"].note
+
+
+def test_a_missing_calibration_file_is_bad_input(tmp_path, capsys):
+    assert cli.main(["validate", "--calibration", str(tmp_path / "nope.json"), "--output",
+                     str(tmp_path / "o")]) == 2
+    assert "no such file" in capsys.readouterr().err

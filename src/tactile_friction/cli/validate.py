@@ -1,11 +1,11 @@
-"""``tactile validate``: the thesis's published numbers recomputed, with figures and a report."""
+"""``tactile validate``: the thesis reproduced, measurements predicted, with figures and a report."""
 
 from __future__ import annotations
 
 import sys
 
 from ..units import InputError
-from ._args import add_format
+from ._args import add_calibration, add_format
 from ._output import emit_json, provenance
 
 __all__ = ["add_parsers", "run_validate"]
@@ -23,8 +23,21 @@ def _selected(only: str | None, checks: list) -> list:
     return [c for c in checks if any(c.id.startswith(w) for w in wanted)]
 
 
+def _listed(results, heading: str) -> list[str]:
+    lines = [heading] if results else []
+    for r in results:
+        unit = f" {r.unit}" if r.unit != "1" else ""
+        lines.append(f"  - {r.id}: computed {r.computed:.4g}{unit}; published "
+                     f"{r.published.text} ({r.published.source})")
+    return lines
+
+
+def _count(results, what: str) -> str:
+    return f"1 {what} does" if len(results) == 1 else f"{len(results)} {what}s do"
+
+
 def run_validate(args) -> int:
-    """``tactile validate``: exit 0 when every check agrees, 1 when one does not.
+    """``tactile validate``: exit 0 when every reproduction check agrees, 1 when one does not.
 
     Parameters
     ----------
@@ -33,36 +46,42 @@ def run_validate(args) -> int:
     """
     from tqdm import tqdm
 
-    from ..report import all_checks, run_checks, write_report
+    from ..calibration import read_calibration_file
+    from ..report import all_checks, report_payload, run_checks, summary_line, write_report
+    from ..report.figures import FIGURES
 
+    calibration = (None if args.calibration is None
+                   else read_calibration_file(args.calibration))
     specs = _selected(args.only, all_checks())
     command = provenance(args.argv)["command"]
-    with tqdm(total=len(specs) + 8, desc="tactile validate", unit="step", file=sys.stderr,
-              disable=None if not args.progress else False) as bar:
+    with tqdm(total=len(specs) + len(FIGURES), desc="tactile validate", unit="step",
+              file=sys.stderr, disable=None if not args.progress else False) as bar:
         def tick(name):
             bar.set_postfix_str(name[:40])
             bar.update(1)
 
-        results = run_checks(specs, progress=tick)
+        results = run_checks(specs, progress=tick, calibration=calibration)
         html_path, json_path = write_report(args.output, results, command=command,
                                             version=provenance(args.argv)["version"],
-                                            figures_progress=tick)
-    failing = [r for r in results if not r.agrees]
+                                            figures_progress=tick, calibration=calibration)
+    failing = [r for r in results if r.section == "reproduction" and not r.agrees]
+    status = 1 if failing else 0
     if args.format == "json":
-        emit_json({"checks": [r.as_json() for r in results], "agrees": not failing,
-                   "report": str(html_path), "validation_json": str(json_path)}, args.argv)
-        return 1 if failing else 0
-    print(f"tactile validate: {len(results) - len(failing)} of {len(results)} checks agree "
-          f"with the thesis")
-    print(f"  report: {html_path}")
-    print(f"  checks: {json_path}")
-    if failing:
-        print(f"  {len(failing)} checks do not agree (the notes in the report say why):")
-        for r in failing:
-            unit = f" {r.unit}" if r.unit != "1" else ""
-            print(f"  - {r.id}: computed {r.computed:.4g}{unit}; published "
-                  f"{r.published.text} ({r.published.source})")
-    return 1 if failing else 0
+        emit_json({**report_payload(results), "report": str(html_path),
+                   "validation_json": str(json_path)}, args.argv)
+        return status
+    lines = [f"tactile validate: {summary_line(results)}",
+             f"  report: {html_path}", f"  checks: {json_path}"]
+    if calibration is not None:
+        lines.append(f"  calibration: {calibration.provenance} (the Ch 4.2 textures are not "
+                     "counted as held out: the file's data are not known)")
+    lines += _listed(failing, f"  {_count(failing, 'reproduction check')} not agree (the notes "
+                              "in the report say why):")
+    context = [r for r in results if r.section == "context" and not r.agrees]
+    lines += _listed(context, f"  {_count(context, 'context check')} not agree (they do not set "
+                              "the exit status):")
+    print("\n".join(lines))
+    return status
 
 
 def add_parsers(sub) -> None:
@@ -73,17 +92,22 @@ def add_parsers(sub) -> None:
     sub : argparse._SubParsersAction
         The subcommands of the ``tactile`` parser.
     """
-    va = sub.add_parser("validate", help="reproduce the thesis: checks, figures, HTML report",
-                        description="Recompute every published number the model computes, "
-                                    "compare it with the thesis at its printed precision, "
+    va = sub.add_parser("validate", help="reproduce the thesis, predict its measurements: checks, "
+                                         "figures, HTML report",
+                        description="Recompute the thesis's own computations and compare them at "
+                                    "the printed precision (reproduction), predict its measured "
+                                    "values with the default model, held out by leave-one-out "
+                                    "where they are in the calibration data (prediction), and "
+                                    "check its statements about literature values (context); "
                                     "regenerate the figures and write a self-contained HTML "
-                                    "report and validation.json. Exit status 0 when every check "
-                                    "agrees, 1 when any does not.")
+                                    "report and validation.json. Exit status 0 when every "
+                                    "reproduction check agrees, 1 when one does not.")
     va.add_argument("--output", default="tactile-validation", metavar="DIR",
                     help="directory for report.html and validation.json "
                          "(default ./tactile-validation)")
     va.add_argument("--only", metavar="IDS", help="comma-separated check ids or id prefixes")
     va.add_argument("--progress", action="store_true",
                     help="show the progress bar even when stderr is not a terminal")
+    add_calibration(va)
     add_format(va)
     va.set_defaults(run=run_validate)

@@ -12,7 +12,8 @@ import numpy as np
 from ..units import check_array
 
 __all__ = [
-    "hertz_contact_radius", "hertz_indentation", "hertz_load_from_contact_radius",
+    "hertz_contact_radius", "hertz_indentation", "hertz_indentation_from_contact_radius",
+    "hertz_load_from_contact_radius",
     "hertz_load_from_indentation", "hertz_max_pressure", "hertz_mean_pressure",
     "hertz_pressure", "reduced_modulus",
 ]
@@ -84,6 +85,24 @@ def hertz_indentation(radius, normal_load, reduced_modulus):
     f = check_array(normal_load, "normal_load", "N", min_inclusive=True)
     e = check_array(reduced_modulus, "reduced_modulus", "Pa")
     return np.cbrt(9.0 * f**2 / (16.0 * r * e**2))
+
+
+def hertz_indentation_from_contact_radius(radius, contact_radius):
+    r"""Hertz indentation depth from the contact radius, :math:`\delta_H = a^2/R` [m].
+
+    Eq 2.5 and 2.6 combined; it holds whatever the modulus, so also for a power-law modulus
+    (Eq 2.12), where the Hertz relation holds at the contact radius reached.
+
+    Parameters
+    ----------
+    radius : array_like
+        Radius of curvature R [m], > 0.
+    contact_radius : array_like
+        Contact radius a [m], >= 0.
+    """
+    r = check_array(radius, "radius", "m")
+    a = check_array(contact_radius, "contact_radius", "m", min_inclusive=True)
+    return a**2 / r
 
 
 def hertz_load_from_contact_radius(radius, contact_radius, reduced_modulus):

@@ -11,12 +11,14 @@ from __future__ import annotations
 import numpy as np
 
 from ..units import InputError, check_array
+from .hertz import hertz_contact_radius
 
 __all__ = [
     "apparent_load", "fixed_grip_pull_off_force", "jkr_contact_radius",
     "jkr_contact_radius_from_indentation", "jkr_critical_contact_radius", "jkr_indentation",
-    "jkr_load_from_contact_radius", "jkr_load_from_indentation", "jkr_zero_load_contact_radius",
-    "pull_off_force", "work_of_adhesion_from_surface_energies",
+    "jkr_indentation_from_contact_radius", "jkr_load_from_contact_radius",
+    "jkr_load_from_indentation", "jkr_zero_load_contact_radius", "pull_off_force",
+    "work_of_adhesion_from_surface_energies",
 ]
 
 #: Relative tolerance, in units of machine epsilon, at the edges of the JKR branches.
@@ -100,7 +102,7 @@ def jkr_contact_radius(radius, normal_load, reduced_modulus, work_of_adhesion):
     """
     e = check_array(reduced_modulus, "reduced_modulus", "Pa")
     fapp = apparent_load(normal_load, pull_off_force(radius, work_of_adhesion))
-    return np.cbrt(0.75 * np.asarray(radius, dtype=float) * fapp / e)
+    return hertz_contact_radius(radius, fapp, e)      # Eq 2.26: Hertz under F_app
 
 
 def jkr_indentation(radius, normal_load, reduced_modulus, work_of_adhesion):
@@ -126,9 +128,39 @@ def jkr_indentation(radius, normal_load, reduced_modulus, work_of_adhesion):
     e = check_array(reduced_modulus, "reduced_modulus", "Pa")
     f = np.asarray(normal_load, dtype=float)
     fapp = apparent_load(f, pull_off_force(r, work_of_adhesion))
-    a = np.cbrt(0.75 * r * fapp / e)
+    return jkr_indentation_from_contact_radius(r, hertz_contact_radius(r, fapp, e), f, fapp)
+
+
+def jkr_indentation_from_contact_radius(radius, contact_radius, normal_load, apparent_load):
+    r"""JKR indentation depth from the contact radius and the loads, Paper C Eq 13 [m].
+
+    .. math:: \delta = \frac{a^2}{3R}\left(1 + 2\frac{F}{F_{app}}\right)
+
+    The step of :func:`jkr_indentation` after the contact radius, for a contact radius found
+    another way: on a constant modulus (Eq 2.26) or on a power-law modulus under the apparent
+    load (Eq 2.27, Paper C Eq 23). F/F_app is taken as 1 where F_app = 0 (no load, no adhesion:
+    a = 0 and delta = 0).
+
+    Parameters
+    ----------
+    radius : array_like
+        Radius of curvature R [m], > 0.
+    contact_radius : array_like
+        Contact radius a [m], >= 0.
+    normal_load : array_like
+        Applied normal load F [N], >= -pull-off force.
+    apparent_load : array_like
+        JKR apparent load F_app at that load (Eq 2.25) [N], >= 0.
+    """
+    r = check_array(radius, "radius", "m")
+    a = check_array(contact_radius, "contact_radius", "m", min_inclusive=True)
+    fapp = check_array(apparent_load, "apparent_load", "N", min_inclusive=True)
+    f = np.asarray(normal_load, dtype=float)
     with np.errstate(invalid="ignore", divide="ignore"):
-        ratio = np.where(fapp > 0, f / np.where(fapp > 0, fapp, 1.0), 1.0)
+        ratio = f / fapp
+    unloaded = fapp == 0
+    if unloaded.any():
+        ratio = np.where(unloaded, 1.0, ratio)
     return a**2 / (3.0 * r) * (1.0 + 2.0 * ratio)
 
 

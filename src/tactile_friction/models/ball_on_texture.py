@@ -3,6 +3,12 @@ r"""Model system: a polypropylene ball on a regular texture (Paper C Sec 2, Eq 7
 Constant modulus (the PP ball against steel), Hertz macro contact of the ball, N = A0/lambda^2
 asperities (Eq 7), F_i = F/N (Eq 8), JKR per asperity (Eq 9-13), A_real = pi a_i^2 N (Eq 14),
 contact ratio and relative indentation in closed form (Eq 15-16) with F_app = N F_app,i.
+
+The chain computes each step with the function holding its equation: ``contact.hertz``
+(``reduced_modulus`` Eq 6, ``hertz_contact_radius`` for the ball, Eq 4, and for an asperity
+under its apparent load, Eq 12), ``contact.jkr`` (``pull_off_force`` Eq 9, ``apparent_load``
+Eq 11, ``jkr_indentation_from_contact_radius`` Eq 13), ``friction`` (``adhesion_friction_force``,
+``deformation_friction_force``, ``friction_coefficient``) and ``validity.evaluate_limits``.
 """
 
 from __future__ import annotations
@@ -13,11 +19,12 @@ import numpy as np
 
 from ..contact.hertz import hertz_contact_radius
 from ..contact.hertz import reduced_modulus as combined_reduced_modulus
-from ..contact.jkr import apparent_load, pull_off_force
+from ..contact.jkr import apparent_load, jkr_indentation_from_contact_radius, pull_off_force
 from ..data import read_table
+from ..friction import adhesion_friction_force, deformation_friction_force, friction_coefficient
 from ..results import ResultMixin, quantity_field
 from ..units import check_array
-from ..validity import LIMITS, flag, flag_non_finite
+from ..validity import check_chain_input, evaluate_limits
 
 __all__ = ["BALL_ON_DISK", "BallTextureResult", "ball_contact_ratio_closed_form",
            "ball_on_texture", "ball_relative_indentation_closed_form"]
@@ -104,9 +111,10 @@ def ball_on_texture(tip_radius, spacing, normal_load=None, *, ball_radius=None,
                     reduced_modulus=None) -> BallTextureResult:
     """PP ball on a texture, Paper C Eq 7-16 (defaults: Table 1).
 
-    Inputs broadcast together. A NaN element of an input gives NaN results in that element
-    only, marked invalid with the warning ``"<parameter> is not finite"``
-    (:func:`tactile_friction.validity.flag_non_finite`); the other elements are unaffected.
+    Inputs broadcast together. A NaN or infinite element of an input gives NaN results in that
+    element only, marked invalid with the warning ``"<parameter> is not finite"``
+    (:func:`tactile_friction.validity.check_chain_input` and
+    :func:`~tactile_friction.validity.evaluate_limits`); the other elements are unaffected.
 
     Parameters
     ----------
@@ -129,36 +137,38 @@ def ball_on_texture(tip_radius, spacing, normal_load=None, *, ball_radius=None,
     ball_radius = BALL_ON_DISK["ball_radius"] if ball_radius is None else ball_radius
     if work_of_adhesion is None:
         work_of_adhesion = BALL_ON_DISK["work_of_adhesion"]
-    r = check_array(tip_radius, "tip_radius", "m")
-    lam = check_array(spacing, "spacing", "m")
-    f = check_array(normal_load, "normal_load", "N")
+    # the boundary: ranges checked once, non-finite elements made NaN (flagged below)
+    r = check_chain_input(tip_radius, "tip_radius", "m")
+    lam = check_chain_input(spacing, "spacing", "m")
+    f = check_chain_input(normal_load, "normal_load", "N")
+    r0 = check_chain_input(ball_radius, "ball_radius", "m")
+    w = check_chain_input(work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
+    tau = check_chain_input(shear_strength, "shear_strength", "Pa", min_inclusive=True)
+    beta = check_chain_input(loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0,
+                             min_inclusive=True)
     if reduced_modulus is None:
         e = combined_reduced_modulus(BALL_ON_DISK["steel_modulus"], BALL_ON_DISK["steel_poisson"],
-                            BALL_ON_DISK["ball_modulus"], BALL_ON_DISK["ball_poisson"])
+                                     BALL_ON_DISK["ball_modulus"], BALL_ON_DISK["ball_poisson"])
     else:
-        e = check_array(reduced_modulus, "reduced_modulus", "Pa")
-    a0 = hertz_contact_radius(ball_radius, f, e)                 # Eq 4
+        e = check_chain_input(reduced_modulus, "reduced_modulus", "Pa")
+    a0 = hertz_contact_radius(r0, f, e)                          # Eq 4 (Eq 2.5)
     area0 = np.pi * a0**2
     n = area0 / lam**2                                           # Eq 7
     f_i = f / n                                                  # Eq 8
-    f_app_i = apparent_load(f_i, pull_off_force(r, work_of_adhesion))   # Eq 9, 11
-    a_i = np.cbrt(0.75 * r * f_app_i / e)                        # Eq 12
-    delta_i = a_i**2 / (3 * r) * (1 + 2 * f_i / f_app_i)          # Eq 13
+    f_app_i = apparent_load(f_i, pull_off_force(r, w))           # Eq 9, 11
+    a_i = hertz_contact_radius(r, f_app_i, e)                    # Eq 12: Hertz under F_app
+    delta_i = jkr_indentation_from_contact_radius(r, a_i, f_i, f_app_i)   # Eq 13
     real = np.pi * a_i**2 * n                                    # Eq 14
     ratio = real / area0                                         # Eq 15
     rel = a_i / r                                                # Eq 16
-    tau = check_array(shear_strength, "shear_strength", "Pa", min_inclusive=True)
-    beta = check_array(loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0,
-                       min_inclusive=True)
-    mu_adh = tau * real / f
-    mu_def = 0.1875 * beta * rel
-    flags = flag_non_finite(tip_radius=r, spacing=lam, normal_load=f,
-                            work_of_adhesion=work_of_adhesion, ball_radius=ball_radius,
-                            reduced_modulus=e, shear_strength=tau, loss_fraction=beta)
-    flags |= flag("contact_ratio", ratio >= LIMITS["contact_ratio"].value)
-    flags |= flag("relative_indentation", rel >= LIMITS["relative_indentation"].value)
-    flags |= flag("hertz_accuracy", delta_i / r > LIMITS["hertz_accuracy"].value)
-    flags |= flag("spacing_below_tip_radius", lam <= r)
+    mu_adh = friction_coefficient(adhesion_friction_force(tau, real), f)          # Eq 2.3
+    mu_def = friction_coefficient(deformation_friction_force(beta, rel, f), f)    # Eq 2.4
+    flags = evaluate_limits(
+        inputs={"tip_radius": r, "spacing": lam, "normal_load": f, "work_of_adhesion": w,
+                "ball_radius": r0, "reduced_modulus": e, "shear_strength": tau,
+                "loss_fraction": beta},
+        contact_ratio=ratio, relative_indentation=rel, indentation_over_radius=delta_i / r,
+        spacing=lam, tip_radius=r)
     shape = np.shape(flags)         # the broadcast shape of every input
 
     def full(x):

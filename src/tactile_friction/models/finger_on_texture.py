@@ -1,17 +1,25 @@
 r"""Fingerpad on a regular texture of spherically-tipped asperities (Thesis Ch 3, Paper C Sec 3).
 
-The chain, level by level (all vectorised; inputs broadcast together):
+The chain, level by level (all vectorised; inputs broadcast together), each step computed by
+the function that holds its equation:
 
-1. macro: apparent contact area :math:`A_0 = \pi K_0^2 F^{2/(3+\alpha)}` (Eq 3.2-3.3);
-2. meso: fingerprint-ridge area :math:`A_1 = 2 a_1 \eta A_0` (Eq 3.5);
+1. macro: apparent contact area :math:`A_0 = \pi K_0^2 F^{2/(3+\alpha)}` (Eq 3.2-3.3,
+   ``bodies.finger.Fingerpad.apparent_contact_area``);
+2. meso: fingerprint-ridge area :math:`A_1 = 2 a_1 \eta A_0` (Eq 3.5,
+   ``Fingerpad.ridge_contact_area``);
 3. number of asperities in contact :math:`N = A_1/\lambda^2` (Eq 3.6, Paper C Eq 22);
 4. per asperity: applied load :math:`F_i = F/N`, JKR adhesion force
-   :math:`F_{adh,i} = \tfrac32\pi R W_{12}` (Eq 2.23), apparent load :math:`F_{app,i}` (Eq 2.25);
-5. micro: stratum corneum :math:`E = C_i a^\gamma`, so
-   :math:`a_i = (3RF_{app,i}/(4C_i))^{1/(3+\gamma)}` (Paper C Eq 23), :math:`A_{real} = N\pi a_i^2`,
+   :math:`F_{adh,i} = \tfrac32\pi R W_{12}` (Eq 2.23, ``contact.jkr.pull_off_force``), apparent
+   load :math:`F_{app,i}` (Eq 2.25, ``contact.jkr.apparent_load``);
+5. micro: stratum corneum :math:`E = C_i a^\gamma` (``Fingerpad.micro_law``, a
+   ``skin.powerlaw.PowerLaw``), so :math:`a_i = (3RF_{app,i}/(4C_i))^{1/(3+\gamma)}` (Paper C
+   Eq 23, ``PowerLaw.contact_radius`` at the apparent load), :math:`A_{real} = N\pi a_i^2`,
    contact ratio :math:`A_{real}/A_0` (Eq 3.7, Paper C Eq 24), relative indentation
-   :math:`a_i/R` (Eq 3.8, Paper C Eq 25), indentation :math:`\delta_i` (Paper C Eq 13);
-6. friction :math:`F_\mu = \tau A_{real} + \tfrac{3}{16}\beta (a_i/R) F` (Eq 3.9).
+   :math:`a_i/R` (Eq 3.8, Paper C Eq 25), indentation :math:`\delta_i` (Paper C Eq 13,
+   ``contact.jkr.jkr_indentation_from_contact_radius``);
+6. friction :math:`F_\mu = \tau A_{real} + \tfrac{3}{16}\beta (a_i/R) F` (Eq 3.9:
+   ``friction.adhesion_friction_force`` and ``friction.deformation_friction_force``);
+7. validity: ``validity.evaluate_limits``, once.
 
 Reading of :math:`F_{app}` (docs/errata.md): in Eq 3.7-3.8 :math:`F_{app}` is the total apparent
 load :math:`N F_{app,i}`. Eq 3.9 multiplies the relative indentation by the applied load F; the
@@ -27,11 +35,11 @@ import numpy as np
 
 from ..bodies.finger import Fingerpad
 from ..bodies.finger_file import resolve_finger
-from ..contact.jkr import apparent_load, pull_off_force
-from ..friction import ShearLaw
+from ..contact.jkr import apparent_load, jkr_indentation_from_contact_radius, pull_off_force
+from ..friction import ShearLaw, adhesion_friction_force, deformation_friction_force
 from ..results import ResultMixin, quantity_field
 from ..units import InputError, check_array
-from ..validity import LIMITS, flag, flag_non_finite
+from ..validity import check_chain_input, evaluate_limits
 
 __all__ = ["DEFAULT_LOSS_FRACTION", "DEFAULT_WORK_OF_ADHESION", "FingerTextureResult",
            "contact_ratio_closed_form", "finger_on_texture", "relative_indentation_closed_form"]
@@ -148,9 +156,10 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
                       saddle_height=np.nan) -> FingerTextureResult:
     r"""Coefficient of friction of a fingerpad on a regular texture (Eq 3.2-3.9, Paper C).
 
-    Inputs broadcast together. A NaN element of an input gives NaN results in that element
-    only, marked invalid with the warning ``"<parameter> is not finite"``
-    (:func:`tactile_friction.validity.flag_non_finite`); the other elements are unaffected.
+    Inputs broadcast together. A NaN or infinite element of an array input gives NaN results
+    in that element only, marked invalid with the warning ``"<parameter> is not finite"``
+    (:func:`tactile_friction.validity.check_chain_input` and
+    :func:`~tactile_friction.validity.evaluate_limits`); the other elements are unaffected.
 
     Parameters
     ----------
@@ -181,12 +190,13 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     FingerTextureResult
     """
     fp = resolve_finger(finger)
-    r = check_array(tip_radius, "tip_radius", "m")
-    lam = check_array(spacing, "spacing", "m")
-    f = check_array(normal_load, "normal_load", "N")
-    w = check_array(work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
-    beta = check_array(loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0,
-                       min_inclusive=True)
+    # the boundary: ranges checked once, non-finite elements made NaN (flagged below)
+    r = check_chain_input(tip_radius, "tip_radius", "m")
+    lam = check_chain_input(spacing, "spacing", "m")
+    f = check_chain_input(normal_load, "normal_load", "N")
+    w = check_chain_input(work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
+    beta = check_chain_input(loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0,
+                             min_inclusive=True)
     if (shear_strength is None) == (shear_law is None):
         raise InputError("give exactly one of shear_strength [Pa] and shear_law")
     law = shear_law if shear_law is not None else None
@@ -194,40 +204,38 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         raise InputError(f"deformation_load = {deformation_load!r} is unknown: expected "
                          f"'applied' or 'apparent'")
 
-    alpha = fp.modulus_exponent
-    gamma = fp.micro_exponent
-    a0_area = np.pi * fp.area_constant**2 * f ** (2.0 / (3.0 + alpha))         # Eq 3.2
-    a1_area = fp.ridge_area_ratio * a0_area                                      # Eq 3.5
-    n = a1_area / lam**2                                                         # Eq 3.6
-    f_i = f / n
-    f_adh_i = pull_off_force(r, w)                                               # Eq 2.23
-    f_app_i = apparent_load(f_i, f_adh_i)                                        # Eq 2.25
-    a_i = (0.75 * r * f_app_i / fp.micro_coefficient) ** (1.0 / (3.0 + gamma))  # Paper C Eq 23
-    real_area = n * np.pi * a_i**2
-    rel = a_i / r
-    ratio = real_area / a0_area
-    delta_i = a_i**2 / (3.0 * r) * (1.0 + 2.0 * f_i / f_app_i)                    # Paper C Eq 13
+    micro = fp.micro_law                                       # E = C_i a^gamma
+    a0_area = fp.apparent_contact_area(f)                      # Eq 3.2-3.3
+    a1_area = fp.ridge_contact_area(f)                         # Eq 3.5
+    n = a1_area / lam**2                                       # Eq 3.6 (square texture)
+    f_i = f / n                                                # load per asperity
+    f_adh_i = pull_off_force(r, w)                             # Eq 2.23
+    f_app_i = apparent_load(f_i, f_adh_i)                      # Eq 2.25
+    a_i = micro.contact_radius(r, f_app_i)                     # Paper C Eq 23 (Eq 2.27)
+    real_area = n * np.pi * a_i**2                             # N circular spots
+    rel = a_i / r                                              # Eq 3.8 step by step
+    ratio = real_area / a0_area                                # Eq 3.7 step by step
+    delta_i = jkr_indentation_from_contact_radius(r, a_i, f_i, f_app_i)   # Paper C Eq 13
     f_app = n * f_app_i
     if law is None:
-        tau = check_array(shear_strength, "shear_strength", "Pa", min_inclusive=True)
+        tau = check_chain_input(shear_strength, "shear_strength", "Pa", min_inclusive=True)
         tau = np.broadcast_to(tau, np.broadcast_shapes(np.shape(tau), real_area.shape))
     else:
         tau = law.evaluate(real_area, f, adhesive_load=f_app)
-    f_adh_fr = tau * real_area                                                   # Eq 2.3
-    f_def = 0.1875 * beta * rel * (f if deformation_load == "applied" else f_app)  # Eq 2.4
-    f_mu = f_adh_fr + f_def                                                      # Eq 3.9
+    f_adh_fr = adhesion_friction_force(tau, real_area)                   # Eq 2.3
+    f_def = deformation_friction_force(beta, rel, f if deformation_load == "applied"
+                                       else f_app)                       # Eq 2.4
+    f_mu = f_adh_fr + f_def                                              # Eq 2.2, 3.9
 
     given = {} if law is not None else {"shear_strength": tau}   # a law's tau follows F
-    flags = flag_non_finite(tip_radius=r, spacing=lam, normal_load=f, work_of_adhesion=w,
-                            loss_fraction=beta, **given)
-    flags |= flag("contact_ratio", ratio >= LIMITS["contact_ratio"].value)
-    flags |= flag("relative_indentation", rel >= LIMITS["relative_indentation"].value)
-    flags |= flag("hertz_accuracy", delta_i / r > LIMITS["hertz_accuracy"].value)
-    flags |= flag("spacing_below_tip_radius", lam <= r)
-    flags |= flag("spacing_above_ridge_width", lam >= 2.0 * fp.ridge_half_width)
-    depth = np.asarray(asperity_height, dtype=float) - np.asarray(saddle_height, dtype=float)
-    with np.errstate(invalid="ignore"):
-        flags = flags | flag("saddle_contact", delta_i >= depth)   # depth may be an array
+    with np.errstate(invalid="ignore"):      # unknown heights (NaN) give an unknown depth
+        depth = np.asarray(asperity_height, dtype=float) - np.asarray(saddle_height, dtype=float)
+    flags = evaluate_limits(
+        inputs={"tip_radius": r, "spacing": lam, "normal_load": f, "work_of_adhesion": w,
+                "loss_fraction": beta, **given},
+        contact_ratio=ratio, relative_indentation=rel, indentation_over_radius=delta_i / r,
+        spacing=lam, tip_radius=r, ridge_width=2.0 * fp.ridge_half_width,
+        asperity_indentation=delta_i, saddle_depth=depth)
 
     inputs = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
               "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
@@ -242,6 +250,8 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     def full(x):
         return x if np.shape(x) == shape else np.broadcast_to(x, shape)
 
+    # mu = F_mu / F (Eq 2.1) of arrays checked above: friction.friction_coefficient would
+    # check both again, three times over, in the hot path
     return FingerTextureResult(
         friction_coefficient=full(f_mu / f),
         adhesion_friction_coefficient=full(f_adh_fr / f),
@@ -254,7 +264,7 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         relative_indentation=full(rel),
         asperity_contact_radius=full(a_i),
         asperity_indentation=full(delta_i),
-        asperity_modulus=full(fp.micro_coefficient * a_i**gamma),
+        asperity_modulus=full(micro.modulus(a_i)),
         asperities_in_contact=full(n),
         adhesion_force=full(n * f_adh_i),
         apparent_load=full(f_app),

@@ -17,6 +17,14 @@ whole, :math:`F_{adh} = \tfrac32\pi R_0 W_{12}`, and the apparent load :math:`F_
 replaces F in the area laws (Eq 2.12 and 2.21, via Eq 2.27), while the deformation term keeps
 the applied load F. ``adhesion="none"`` is the Hertz reading.
 
+Each step is computed by the function holding its equation: ``contact.jkr`` (``pull_off_force``,
+``apparent_load``), ``skin.powerlaw.PowerLaw`` (``contact_radius`` and ``contact_area`` at the
+apparent load, Eq 2.12-2.13), :func:`real_contact_area_closed_form` (Eq 2.21-2.22),
+``friction`` (``adhesion_friction_force``, ``deformation_friction_force``,
+``friction_coefficient``), ``contact.hertz`` (``hertz_max_pressure`` for the plateau loads of
+the fit, ``hertz_indentation_from_contact_radius`` for the Hertz-accuracy limit) and
+``validity.evaluate_limits``.
+
 Power laws: by default C0, alpha and Ci, beta are fitted to the layered curve E*_eff(a)
 (Eq 2.9) over the length scales actually in use (docs/errata.md); the thesis's
 printed constants are available as :data:`THESIS_CH23_LAWS` with their unit reading stated.
@@ -29,12 +37,14 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import integrate
 
+from ..contact.hertz import hertz_indentation_from_contact_radius, hertz_max_pressure
 from ..contact.jkr import apparent_load, pull_off_force
+from ..friction import adhesion_friction_force, deformation_friction_force, friction_coefficient
 from ..results import ResultMixin, quantity_field
 from ..skin.powerlaw import PowerLaw
 from ..skin.skin import LayeredSkin, skin_preset
 from ..units import InputError, check_array
-from ..validity import flag, flag_non_finite
+from ..validity import check_chain_input, evaluate_limits
 
 __all__ = [
     "DEFAULT_FEATURE_DENSITY", "DEFAULT_ROUGHNESS_RZ", "ProbeResult", "THESIS_CH23_LAWS",
@@ -225,8 +235,8 @@ def _fitted_laws(skin: LayeredSkin, probe_radius: float, loads: np.ndarray, eta:
     # Per-plateau loads F_i = p/eta from the centre load at the highest load down to a tenth
     # of the centre load at the lowest (the contact edge carries less).
     a0 = macro.contact_radius(probe_radius, np.array([lo, hi]))
-    p0 = 1.5 * np.array([lo, hi]) / (np.pi * a0**2)
-    f_i = np.array([0.1 * p0[0], p0[1]]) / eta
+    p0 = hertz_max_pressure(np.array([lo, hi]), a0)             # Eq 2.15 at r = 0
+    f_i = np.array([0.1 * p0[0], p0[1]]) / eta                  # Eq 2.17 (1/pi erratum)
     meso_a = skin.contact(r_i, f_i).contact_radius
     meso = skin.power_law(min(meso_a), max(meso_a))
     return macro, meso
@@ -240,10 +250,11 @@ def probe_on_forearm(probe_radius, normal_load, *, shear_strength, loss_fraction
     r"""Friction of a smooth sphere on the volar forearm over a set of loads (Eq 2.11-2.28).
 
     The per-load fields have the shape of ``normal_load`` (a scalar load gives scalars). A NaN
-    load gives NaN results for that load only, marked invalid with the warning
-    ``"normal_load is not finite"`` (:func:`tactile_friction.validity.flag_non_finite`); the
-    power laws and F_mu = k F^n are fitted over the finite loads. The other parameters are
-    scalars and must be finite.
+    or infinite load gives NaN results for that load only (the ``normal_load`` field keeps the
+    value given), marked invalid with the warning ``"normal_load is not finite"``
+    (:func:`tactile_friction.validity.check_chain_input` and
+    :func:`~tactile_friction.validity.evaluate_limits`); the power laws and F_mu = k F^n are
+    fitted over the finite loads. The other parameters are scalars and must be finite.
 
     Parameters
     ----------
@@ -271,7 +282,8 @@ def probe_on_forearm(probe_radius, normal_load, *, shear_strength, loss_fraction
         JKR on the whole probe (default; W12 = 0 makes it Hertz) or no adhesion.
     """
     r0 = float(check_array(probe_radius, "probe_radius", "m", allow_nan=False))
-    load = check_array(normal_load, "normal_load", "N")
+    # the boundary: the loads' range checked once, non-finite loads made NaN (flagged below)
+    load = check_chain_input(normal_load, "normal_load", "N")
     f = np.atleast_1d(load)
     finite = np.isfinite(f)
     tau = float(check_array(shear_strength, "shear_strength", "Pa", min_inclusive=True,
@@ -285,7 +297,7 @@ def probe_on_forearm(probe_radius, normal_load, *, shear_strength, loss_fraction
     if adhesion not in ("macro", "none"):
         raise InputError(f"adhesion = {adhesion!r} is unknown: expected 'macro' or 'none'")
     sk = skin_preset(skin) if isinstance(skin, str) else skin
-    r_i = float(plateau_radius(eta, rz))
+    r_i = float(plateau_radius(eta, rz))                                    # Eq 2.14
     if isinstance(laws, str):
         if laws == "fitted":
             macro, meso = (_fitted_laws(sk, r0, f[finite], eta, r_i) if finite.any()
@@ -297,35 +309,37 @@ def probe_on_forearm(probe_radius, normal_load, *, shear_strength, loss_fraction
     else:
         macro, meso = laws
 
-    f_eff = apparent_load(f, pull_off_force(r0, w)) if adhesion == "macro" else f
+    f_eff = apparent_load(f, pull_off_force(r0, w)) if adhesion == "macro" else f  # Eq 2.23-25
     if macro is None:
-        a0, real = np.full(f.shape, np.nan), np.full(f.shape, np.nan)
+        a0, area0, real = (np.full(f.shape, np.nan) for _ in range(3))
         law_values = (np.nan,) * 4
+        covered = (-np.inf, np.inf)
     else:
         a0 = macro.contact_radius(r0, f_eff)                               # Eq 2.12-2.13
+        area0 = macro.contact_area(r0, f_eff)                              # Eq 2.12
         real = real_contact_area_closed_form(r0, f_eff, macro, meso, eta, r_i)  # Eq 2.21-2.22
         law_values = (macro.coefficient, macro.exponent, meso.coefficient, meso.exponent)
-    area0 = np.pi * a0**2
-    f_adh = tau * real                                                      # Eq 2.3
-    f_def = 0.1875 * beta * a0 / r0 * f                                     # Eq 2.4
+        covered = macro.covered_range
+    f_adh = adhesion_friction_force(tau, real)                              # Eq 2.3
+    f_def = deformation_friction_force(beta, a0 / r0, f)                    # Eq 2.4
     f_mu = f_adh + f_def                                                    # Eq 2.28
     k, n = (fit_load_power_law(f[finite], f_mu[finite]) if np.count_nonzero(finite) >= 2
             else (float("nan"), float("nan")))
 
-    flags = flag_non_finite(normal_load=f)
-    flags |= flag("contact_ratio", real >= area0)
-    flags |= flag("hertz_accuracy", a0**2 / r0**2 > 0.025)
-    if macro is not None:
-        flags |= flag("power_law_range", ~macro.covers(a0) & np.isfinite(a0))
+    flags = evaluate_limits(
+        inputs={"normal_load": f}, contact_ratio=real / area0,
+        indentation_over_radius=hertz_indentation_from_contact_radius(r0, a0) / r0,
+        length_scale=a0, power_law_range=covered)
 
     def shaped(x):
         return np.reshape(x, load.shape)
 
     return ProbeResult(
-        normal_load=shaped(f), apparent_load=shaped(f_eff), apparent_contact_radius=shaped(a0),
+        normal_load=np.asarray(normal_load, dtype=float),   # as given, also where not finite
+        apparent_load=shaped(f_eff), apparent_contact_radius=shaped(a0),
         apparent_contact_area=shaped(area0), real_contact_area=shaped(real),
         adhesion_friction_force=shaped(f_adh), deformation_friction_force=shaped(f_def),
-        friction_force=shaped(f_mu), friction_coefficient=shaped(f_mu / f),
+        friction_force=shaped(f_mu), friction_coefficient=shaped(friction_coefficient(f_mu, f)),
         coefficient_k=k, exponent_n=n, macro_coefficient=law_values[0],
         macro_exponent=law_values[1], meso_coefficient=law_values[2],
         meso_exponent=law_values[3], plateau_radius=r_i, validity_flags=shaped(flags),

@@ -1,22 +1,83 @@
-"""The validation report: the thesis's published numbers recomputed, with figures."""
+"""The validation report: reproduction of the thesis, prediction of measurements, context."""
 
 from __future__ import annotations
 
 import datetime as _dt
 import json
+import math
 import os
 from pathlib import Path
 
 from ..fileio import write_atomic
 from .checks import CheckResult, CheckSpec, Computed, all_checks, run_checks
+from .checks.registry import SECTIONS, held_out_error, section_summary, summary_line
 from .literature import literature_points
 
-__all__ = ["CheckResult", "CheckSpec", "Computed", "all_checks", "literature_points", "run_checks",
-           "write_report"]
+__all__ = ["SECTIONS", "CheckResult", "CheckSpec", "Computed", "all_checks", "held_out_error",
+           "literature_points", "not_computed", "report_payload", "run_checks",
+           "section_summary", "summary_line", "write_report"]
+
+_WHY = {
+    "sandpaper": "the model has no sandpaper level: random particles of a given diameter, not "
+                 "the regular spherically tipped asperities of the texture chain",
+    "smooth": "the model has no smooth-surface level: the fingerpad chain needs asperities (a tip "
+              "radius and a spacing)",
+    "TPU": "the model has no TPU-modulus level: the texture chain takes the countersurface as "
+           "rigid, so a soft moulded texture cannot be told from its metal master",
+}
+
+
+def not_computed() -> list[dict]:
+    """The measured values bundled in ``data/measured_other.csv`` that the model cannot compute
+    (sandpaper, the smooth surface, TPU), each with why; they are listed, not checked."""
+    from ..data import read_table
+
+    out = []
+    for r in read_table("measured_other"):
+        if r["kind"] == "sd":
+            continue
+        key = next((k for k in _WHY if r["sample"].startswith(k)), None)
+        if key is None:
+            continue
+        out.append({"what": f"{r['sample']}, {r['skin']} skin, {r['normal_load']} N: "
+                            f"{r['kind']} {r['value']}", "source": r["source"], "why": _WHY[key]})
+    return out
+
+
+def _clean(value):
+    """JSON-safe: non-finite floats become None (standard JSON)."""
+    if isinstance(value, dict):
+        return {k: _clean(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_clean(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def report_payload(results: list[CheckResult], *, load_exponents: dict | None = None) -> dict:
+    """The section summary, score and checks as written to ``validation.json``.
+
+    Parameters
+    ----------
+    results : list of CheckResult
+        The evaluated checks.
+    load_exponents : dict, optional
+        The load exponents of every law (:func:`.checks.scaling.load_exponent_table`).
+    """
+    summary = section_summary(results)
+    payload = {"summary": summary_line(results),
+               "agrees": summary["reproduction_agrees"],
+               "held_out_error": summary["prediction"]["held_out_error"],
+               "sections": {s: summary[s] for s in SECTIONS},
+               "checks": [r.as_json() for r in results]}
+    if load_exponents is not None:
+        payload["load_exponents"] = load_exponents
+    return _clean(payload)
 
 
 def write_report(output: str | os.PathLike, results: list[CheckResult], *, command: str,
-                 version: str, figures_progress=None) -> tuple[Path, Path]:
+                 version: str, figures_progress=None, calibration=None) -> tuple[Path, Path]:
     """Render the figures and write ``report.html`` and ``validation.json`` into ``output``.
 
     Parameters
@@ -31,21 +92,27 @@ def write_report(output: str | os.PathLike, results: list[CheckResult], *, comma
         Package version, recorded in both files.
     figures_progress : callable, optional
         Called with each figure's name after it is rendered.
+    calibration : ModelCalibration, optional
+        The calibration the prediction checks used, if not the default.
     """
+    from .checks.scaling import load_exponent_table
     from .figures import render_all
     from .html import build_html
 
     out = Path(output)
     out.mkdir(exist_ok=True)
-    figures = render_all(progress=figures_progress)
+    figures = render_all(progress=figures_progress, results=results, calibration=calibration)
+    exponents = load_exponent_table()
+    missing = not_computed()
     date = _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC")
     html_path = out / "report.html"
     json_path = out / "validation.json"
     payload = {"version": version, "date": date, "command": command,
-               "agrees": all(r.agrees for r in results),
-               "checks": [r.as_json() for r in results],
-               "figures": [name for name, _, _ in figures]}
-    write_atomic(json_path, json.dumps(payload, indent=2))
+               **report_payload(results, load_exponents=_clean(exponents)),
+               "not_computed": missing,
+               "figures": [name for name, *_ in figures]}
+    write_atomic(json_path, json.dumps(payload, indent=2, allow_nan=False))
     write_atomic(html_path, build_html(results, figures, version=version, date=date,
-                                        command=command))
+                                        command=command, load_exponents=exponents,
+                                        not_computed=missing))
     return html_path, json_path

@@ -3,17 +3,20 @@
 from __future__ import annotations
 
 import io
+from dataclasses import dataclass
 
 import numpy as np
 
-from ..bodies import PROBE_CASES, skin_condition, texture_preset
-from ..calibration import default_calibration
+from ..bodies import PROBE_CASES, skin_condition
 from ..data import read_table
 from ..models.ball_on_texture import ball_on_texture
 from ..models.finger_on_texture import finger_on_texture
 from ..models.probe_on_skin import probe_on_forearm
 from ..skin import skin_preset
 from .checks.probe import PROBE_LOSS_FRACTION, PROBE_SHEAR_STRENGTH
+from .checks.registry import held_out_error, run_checks
+from .checks.scaling import load_exponent_table
+from .checks.texture import DRY_SD, texture_prediction
 from .literature import literature_points
 
 __all__ = ["FIGURES", "render_all"]
@@ -35,7 +38,7 @@ class _Figures:
         return fig, fig.subplots(*args, **kwargs)
 
 
-def _fig_modulus_vs_length_scale(plt):
+def _fig_modulus_vs_length_scale(plt, ctx=None):
     """E*_eff(a) with the Table 2 band and the literature points (Fig 2.3, Paper B Fig 5)."""
     fig, ax = plt.subplots(figsize=(7, 4.8))
     a = np.geomspace(1e-7, 3e-2, 300)
@@ -59,7 +62,7 @@ def _fig_modulus_vs_length_scale(plt):
     return fig
 
 
-def _fig_modulus_vs_indentation(plt):
+def _fig_modulus_vs_indentation(plt, ctx=None):
     """E*_eff against indentation for several indenter radii, delta <= 0.25 R (Paper B Fig 6)."""
     fig, ax = plt.subplots(figsize=(7, 4.5))
     skin = skin_preset("forearm-dry")
@@ -77,7 +80,7 @@ def _fig_modulus_vs_indentation(plt):
     return fig
 
 
-def _fig_probe_areas(plt):
+def _fig_probe_areas(plt, ctx=None):
     """A0 and A_real against load for the 7.8 mm glass probe (Ch 2.2)."""
     fig, ax = plt.subplots(figsize=(7, 4.5))
     loads = np.geomspace(0.01, 2.0, 60)
@@ -96,7 +99,7 @@ def _fig_probe_areas(plt):
     return fig
 
 
-def _fig_probe_exponents(plt):
+def _fig_probe_exponents(plt, ctx=None):
     """Exponent n of the nine Table 2.2 cases by skin condition (Fig 2.5)."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
     colors = {"cleaned": "C0", "normal": "C2", "hydrated": "C3"}
@@ -120,7 +123,7 @@ def _fig_probe_exponents(plt):
     return fig
 
 
-def _fig_contact_vs_texture(plt):
+def _fig_contact_vs_texture(plt, ctx=None):
     """Contact ratio and relative indentation against spacing and tip radius at 1 N (Fig 3.3)."""
     fig, axes = plt.subplots(2, 2, figsize=(9, 6.5))
     lam = np.geomspace(10e-6, 300e-6, 100)
@@ -150,43 +153,97 @@ def _fig_contact_vs_texture(plt):
     return fig
 
 
-def _bars(plt, skin: str, title: str):
-    cal = default_calibration()
+def _bars(plt, skin: str, title: str, how: dict, calibration=None):
+    """The Ch 4.2 textures: measured mu against the report's predictions, adhesion /
+    deformation split (the same predictions as the ``texture.mu-*`` checks)."""
     rows = [r for r in read_table("measured_friction") if r["skin"] == skin]
     names = [r["texture"] for r in rows]
     measured = np.array([float(r["friction_coefficient"]) for r in rows])
-    w = skin_condition("normal" if skin == "normal" else "hydrated").work_of_adhesion
-    tex = [texture_preset(n) for n in names]
-    res = finger_on_texture(np.array([t.tip_radius for t in tex]),
-                            np.array([t.spacing for t in tex]), 1.0, work_of_adhesion=w,
-                            shear_strength=cal.shear_strength, loss_fraction=cal.loss_fraction)
+    state = "normal" if skin == "normal" else "hydrated"
+    preds = [texture_prediction(n, state, calibration) for n in names]
+    adh = np.array([float(p[0].adhesion_friction_coefficient) for p in preds])
+    dfm = np.array([float(p[0].deformation_friction_coefficient) for p in preds])
+    held = all(p[2] for p in preds)
+    laws = sorted({p[1].shear_law.name for p in preds})
     fig, ax = plt.subplots(figsize=(7, 4.2))
     x = np.arange(len(names))
-    ax.bar(x, res.adhesion_friction_coefficient, 0.6, color="C0", label="model: adhesion")
-    ax.bar(x, res.deformation_friction_coefficient, 0.6, bottom=res.adhesion_friction_coefficient,
-           color="C1", label="model: deformation")
-    err = 0.2 * measured if skin == "normal" else None
+    ax.bar(x, adh, 0.6, color="C0", label="model: adhesion")
+    ax.bar(x, dfm, 0.6, bottom=adh, color="C1", label="model: deformation")
+    err = DRY_SD * measured if skin == "normal" else None
     ax.errorbar(x, measured, yerr=err, fmt="kD", capsize=4,
                 label="measured (Ch 4.2)" + (", +-20% SD" if err is not None else ""))
     ax.set_xticks(x, names)
     ax.set_ylabel("coefficient of friction [-]")
-    ax.set_title(title.format(tau=cal.shear_strength / 1e6, w=w * 1e3))
+    ax.set_title(title.format(law="/".join(laws), how=how[held]), fontsize=9)
     ax.legend(fontsize=8)
     return fig
 
 
-def _fig_dry_textures(plt):
-    """Model against measured mu for the dry textures, adhesion / deformation split (Ch 4.2)."""
-    return _bars(plt, "normal", "Dry skin, 1 N: one fitted tau = {tau:.2f} MPa, W12 = {w:g} mN/m")
+def _fig_dry_textures(plt, ctx=None):
+    """Held-out predictions against measured mu for the dry textures (Ch 4.2)."""
+    return _bars(plt, "normal", "Dry skin, 1 N: {how} ({law})", {
+        True: "default model, each texture left out of its calibration (held out)",
+        False: "the given calibration (not held out)"}, _calibration(ctx))
 
 
-def _fig_damp_textures(plt):
+def _fig_damp_textures(plt, ctx=None):
     """Damp skin: measured against the model with W12 = 100 mN/m (Ch 4.2, Fig 4.10)."""
-    return _bars(plt, "damp", "Damp skin, 1 N: tau = {tau:.2f} MPa, W12 = {w:g} mN/m "
-                 "(stratum corneum softening not modelled)")
+    return _bars(plt, "damp", "Damp skin, 1 N: {how} ({law}), W12 = 100 mN/m (stratum corneum "
+                 "softening not modelled)", {True: "dry calibration, held out",
+                                             False: "the given calibration, not held out"},
+                 _calibration(ctx))
 
 
-def _fig_ball_on_disk(plt):
+def _fig_prediction_summary(plt, ctx=None):
+    """Relative error of every held-out prediction, by check, with the mean |error|."""
+    results = [r for r in _results(ctx) if r.section == "prediction" and r.held_out
+               and r.relative_error is not None and np.isfinite(r.relative_error)]
+    fig, ax = plt.subplots(figsize=(7.5, 1.2 + 0.24 * max(len(results), 4)))
+    if not results:
+        ax.text(0.5, 0.5, "no held-out prediction checks selected", ha="center",
+                transform=ax.transAxes)
+        return fig
+    groups = list(dict.fromkeys(r.group for r in results))
+    y = np.arange(len(results))[::-1]
+    err = np.array([100 * r.relative_error for r in results])
+    colors = [f"C{groups.index(r.group)}" for r in results]
+    ax.barh(y, err, color=colors)
+    for g in groups:
+        ax.barh(np.nan, np.nan, color=f"C{groups.index(g)}", label=g)
+    ax.axvline(0, color="k", lw=0.8)
+    ax.set_yticks(y, [r.id for r in results], fontsize=7)
+    mean = 100 * held_out_error(results)
+    ax.set_xlabel("relative error (predicted - measured) / |measured| [%]")
+    ax.set_title(f"Held-out predictions: mean |error| {mean:.1f}% over {len(results)} points",
+                 fontsize=10)
+    ax.legend(fontsize=7, loc="lower right")
+    return fig
+
+
+def _fig_load_exponents(plt, ctx=None):
+    """Exponent n of mu ~ F^n on m1-m4 for every law, with Paper D's measured range."""
+    table = load_exponent_table()
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    textures = table["textures"]
+    x = np.arange(len(textures))
+    rows = table["laws"]
+    width = 0.8 / len(rows)
+    for i, row in enumerate(rows):
+        ax.bar(x - 0.4 + (i + 0.5) * width, [row["exponents"][t] for t in textures], width,
+               color=f"C{i}", edgecolor="k" if row["default"] else "none",
+               label=row["law"] + (" (default)" if row["default"] else ""))
+    low, high = table["measured"]["metal textures m1-m4"]
+    ax.axhspan(low, high, color="0.8", zorder=0, label=f"measured {low:g} to {high:g} (Paper D)")
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_xticks(x, textures)
+    ax.set_ylabel("exponent n of mu ~ F^n (0.5-2 N)")
+    ax.set_title("Load exponents on the Paper D metal textures, every law calibrated on the dry "
+                 "textures", fontsize=9)
+    ax.legend(fontsize=7, ncol=2)
+    return fig
+
+
+def _fig_ball_on_disk(plt, ctx=None):
     """PP ball on textures: contact ratio and relative indentation against lambda/R (Paper C Fig 3)."""
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
     ratio = np.geomspace(2, 100, 100)
@@ -206,41 +263,70 @@ def _fig_ball_on_disk(plt):
     return fig
 
 
+@dataclass(frozen=True)
+class _Context:
+    """What the figures that show check results need."""
+
+    results: tuple
+    calibration: object = None
+
+
+def _results(ctx) -> list:
+    return list(ctx.results) if ctx is not None else run_checks()
+
+
+def _calibration(ctx):
+    return None if ctx is None else ctx.calibration
+
+
+#: (name, caption, function, section) of every figure, in report order within each section.
 FIGURES = [
+    ("prediction-summary", "Relative error of every held-out prediction check (the summary "
+     "figure: its mean is the prediction score)", _fig_prediction_summary, "prediction"),
     ("modulus-length-scale", "E*_eff(a) with its range band and the literature points "
-     "(Thesis Fig 2.3, Paper B Fig 5)", _fig_modulus_vs_length_scale),
+     "(Thesis Fig 2.3, Paper B Fig 5)", _fig_modulus_vs_length_scale, "prediction"),
     ("modulus-indentation", "E*_eff against indentation for several radii (Paper B Fig 6)",
-     _fig_modulus_vs_indentation),
-    ("probe-areas", "A0 and A_real against load for the forearm probe (Ch 2.2)", _fig_probe_areas),
-    ("probe-exponents", "Exponent n of the nine Table 2.2 cases by skin condition (Fig 2.5)",
-     _fig_probe_exponents),
+     _fig_modulus_vs_indentation, "reproduction"),
+    ("probe-areas", "A0 and A_real against load for the forearm probe (Ch 2.2)", _fig_probe_areas,
+     "reproduction"),
+    ("probe-exponents", "Exponent n of the nine Table 2.2 cases by skin condition, against the "
+     "measured range of Fig 2.1 (Fig 2.5)", _fig_probe_exponents, "prediction"),
     ("texture-contact", "Contact ratio and relative indentation against spacing and tip radius "
-     "at 1 N (Fig 3.3)", _fig_contact_vs_texture),
-    ("dry-textures", "Model against measured coefficient of friction, dry textures, with the "
-     "adhesion / deformation split (Ch 4.2)", _fig_dry_textures),
-    ("damp-textures", "Damp skin (Ch 4.2, Fig 4.10)", _fig_damp_textures),
+     "at 1 N (Fig 3.3)", _fig_contact_vs_texture, "reproduction"),
+    ("dry-textures", "Held-out predictions against measured coefficient of friction, dry "
+     "textures, with the adhesion / deformation split (Ch 4.2)", _fig_dry_textures, "prediction"),
+    ("damp-textures", "Damp skin (Ch 4.2, Fig 4.10)", _fig_damp_textures, "prediction"),
+    ("load-exponents", "Load exponents n on the Paper D metal textures for every shear-strength "
+     "law, against the measured -0.83 to -0.65 (Paper D Sec 3.2)", _fig_load_exponents,
+     "prediction"),
     ("ball-on-disk", "Ball-on-disk contact ratio against lambda/R (Paper C Fig 3)",
-     _fig_ball_on_disk),
+     _fig_ball_on_disk, "reproduction"),
 ]
 
 
-def render_all(progress=None) -> list[tuple[str, str, bytes]]:
-    """Render every figure to PNG bytes: a list of (name, caption, png).
+def render_all(progress=None, results=None, calibration=None) -> list[tuple[str, str, bytes, str]]:
+    """Render every figure to PNG bytes: a list of (name, caption, png, section).
 
     Parameters
     ----------
     progress : callable, optional
         Called with each figure's name after it is rendered.
+    results : list of CheckResult, optional
+        The evaluated checks the summary figure shows; all checks are run if omitted.
+    calibration : ModelCalibration, optional
+        The calibration of the prediction figures (``tactile validate --calibration``).
     """
     import matplotlib
 
+    ctx = _Context(tuple(run_checks(calibration=calibration) if results is None else results),
+                   calibration)
     out = []
     with matplotlib.rc_context(_STYLE):
-        for name, caption, make in FIGURES:
-            fig = make(_Figures)
+        for name, caption, make, section in FIGURES:
+            fig = make(_Figures, ctx)
             buf = io.BytesIO()
             fig.savefig(buf, format="png")
-            out.append((name, caption, buf.getvalue()))
+            out.append((name, caption, buf.getvalue(), section))
             if progress is not None:
                 progress(name)
     return out

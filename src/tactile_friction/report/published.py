@@ -11,7 +11,9 @@ the agreement rule that matches the printed precision:
 * ``order``: the same power of ten (for "in the order of" statements);
 * ``greater``: larger than the value (for "n > 1" statements);
 * ``band``: a measured value (``value``) that must lie inside a band the model computes; the
-  check decides agreement itself (Paper B literature moduli against the E*_eff(a) band).
+  check decides agreement itself (Paper B in vivo moduli against the E*_eff(a) band);
+* ``above``: a measured value that must lie above a band the model computes (isolated stratum
+  corneum is stiffer than the in vivo E*_eff, as Paper B states); the check decides itself.
 
 The printed values are data: ``data/published_values.csv`` holds one row per check id, read by
 :func:`published_for`. A ``relative`` row without a value compares with a reference the check
@@ -63,8 +65,8 @@ class Published:
             return computed > 0 and round(math.log10(computed)) == round(math.log10(self.value))
         if self.rule == "greater":
             return computed > self.value
-        if self.rule == "band":
-            raise ValueError("a 'band' check decides agreement itself")
+        if self.rule in ("band", "above"):
+            raise ValueError(f"a {self.rule!r} check decides agreement itself")
         raise ValueError(f"unknown agreement rule {self.rule!r}")
 
     def as_json(self) -> dict:

@@ -48,20 +48,26 @@ def power_law_area_constant(radius, coefficient, exponent):
 def power_law_contact_radius(radius, normal_load, coefficient, exponent):
     r"""Contact radius with :math:`E^* = C a^x`, Eq 2.12-2.13: :math:`a = (3RF/(4C))^{1/(3+x)}` [m].
 
+    Given the JKR apparent load :math:`F_{app}` (Eq 2.25) as ``normal_load`` it is the
+    adhesive contact on a power-law modulus, :math:`a = (3RF_{app}/(4C))^{1/(3+x)}` (Eq 2.27;
+    Paper C Eq 23 for an asperity on the stratum corneum, :math:`E = C_i a^\gamma`).
+
     Parameters
     ----------
     radius : array_like
         Sphere radius R [m], > 0.
     normal_load : array_like
-        Normal load F [N], >= 0.
+        Normal load F [N], >= 0 (the apparent load F_app for a JKR contact).
     coefficient : array_like
         C [Pa m^-x], > 0.
     exponent : array_like
         x [-], > -3.
     """
+    r = check_array(radius, "radius", "m")
     f = check_array(normal_load, "normal_load", "N", min_inclusive=True)
-    x = np.asarray(exponent, dtype=float)
-    return power_law_area_constant(radius, coefficient, exponent) * f ** (1.0 / (3.0 + x))
+    c = check_array(coefficient, "coefficient", "Pa m^-x")
+    x = check_array(exponent, "exponent", "", minimum=-3.0)
+    return (0.75 * r * f / c) ** (1.0 / (3.0 + x))     # = K F^(1/(3+x)), one power
 
 
 @dataclass(frozen=True)
@@ -114,12 +120,15 @@ class PowerLaw:
     def contact_radius(self, radius, normal_load):
         """Closed-form contact radius a = K F^(1/(3+x)) [m] (Eq 2.12-2.13).
 
+        With the JKR apparent load F_app (Eq 2.25) as ``normal_load``: the adhesive contact
+        radius on the power-law modulus (Eq 2.27, Paper C Eq 23).
+
         Parameters
         ----------
         radius : array_like
             Sphere radius R [m], > 0.
         normal_load : array_like
-            Normal load F [N], >= 0.
+            Normal load F [N], >= 0 (the apparent load F_app for a JKR contact).
         """
         return power_law_contact_radius(radius, normal_load, self.coefficient, self.exponent)
 
@@ -149,8 +158,17 @@ class PowerLaw:
         a = np.asarray(length_scale, dtype=float)
         if np.isnan(self.length_scale_min):
             return np.ones(a.shape, dtype=bool)
+        low, high = self.covered_range
+        return (a >= low) & (a <= high)
+
+    @property
+    def covered_range(self) -> tuple[float, float]:
+        """Length scales [m] the law covers, (low, high): the fitted range widened by a relative
+        1e-9 for rounding; (-inf, inf) when the range is unknown (see :meth:`covers`)."""
+        if np.isnan(self.length_scale_min):
+            return -np.inf, np.inf
         tol = 1e-9
-        return (a >= self.length_scale_min * (1 - tol)) & (a <= self.length_scale_max * (1 + tol))
+        return self.length_scale_min * (1 - tol), self.length_scale_max * (1 + tol)
 
 
 def fit_power_law(length_scale, modulus, *, source: str = "") -> PowerLaw:

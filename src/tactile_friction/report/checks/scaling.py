@@ -1,4 +1,11 @@
-"""Paper D checks: the scaling law, the elastic criterion and the load exponents of textures."""
+"""Paper D checks: the scaling law, the elastic criterion and the load exponents of textures.
+
+C_adh, C_def and E_min are reproductions (Paper D Eq 6 and 8 as the paper computes them). The
+load exponents n of mu ~ F^n on the metal textures m1-m4 (Paper D Sec 3.2: -0.83 to -0.65) are
+predictions of the default model, :func:`tactile_friction.predict` at 0.5, 1 and 2 N; they are
+held out, since no friction on m1-m4 is in the calibration data. :func:`load_exponent_table`
+gives the same exponents for every law of the registry, each calibrated on the dry textures.
+"""
 
 from __future__ import annotations
 
@@ -6,18 +13,27 @@ from functools import cache, partial
 
 import numpy as np
 
+from ...api import predict
+from ...calibration import calibration_from_fit, compare_laws, resolve_calibration
 from ...models.scaling import minimum_modulus_for_elastic_contact, scaling_coefficients
 from .registry import CheckSpec, Computed, printed_check
-from .texture import calibrated_chain
 
-__all__ = ["checks"]
+__all__ = ["LOADS", "METAL_TEXTURES", "checks", "load_exponent", "load_exponent_table"]
 
 _check = partial(printed_check, group="scaling law")
 
-_PD_NOTE = ("Exponent of mu ~ F^n over 0.5, 1 and 2 N for m1-m4 with the thesis finger, "
-            "W12 = 20 mN/m and the default tau. Paper D attributes its strong load dependence to "
-            "normal adhesion; the JKR per-asperity adhesion of the model gives a much weaker one "
-            "(Paper D's own Eq 12 predicts n > -1/3 without adhesion).")
+#: The loads of Paper D's friction measurements [N] over which n is fitted.
+LOADS = (0.5, 1.0, 2.0)
+#: The metal textures of Paper D Table 1.
+METAL_TEXTURES = ("m1", "m2", "m3", "m4")
+
+_PD_NOTE = ("Exponent of mu ~ F^n over 0.5, 1 and 2 N for m1-m4 with tactile_friction.predict "
+            "(the thesis finger, W12 = 20 mN/m); {which} ({held}). {ends} Paper D attributes its "
+            "strong load dependence to normal adhesion; the per-asperity JKR adhesion of the model "
+            "gives a much weaker one (Paper D's own Eq 12 predicts n > -1/3 without adhesion). "
+            "The smooth reference (-0.36) is not computed: the model has no smooth-surface level.")
+_HELD = ("held out: no friction on m1-m4 is printed or bundled, so no calibration on the thesis's "
+         "data contains them; a calibration fitted to your own m1-m4 data would not be")
 
 
 def _coefficient(term: int, fmt: str, prefactor: str) -> Computed:
@@ -26,7 +42,8 @@ def _coefficient(term: int, fmt: str, prefactor: str) -> Computed:
     full = float(scaling_coefficients(*args, with_prefactors=True)[term])
     name = ("C_adh", "C_def")[term]
     return Computed(float(scaling_coefficients(*args)[term]),
-                    f"Without the prefactor {prefactor}; with it {name} = {full:{fmt}}.")
+                    f"Without the prefactor {prefactor} (the reading of docs/errata.md); with it "
+                    f"{name} = {full:{fmt}}.")
 
 
 def _e_min():
@@ -34,12 +51,70 @@ def _e_min():
                     "E* > 3/4 (R/lambda)^-2 F/A0; 'exceeds 86 MPa' is read as 86-87 MPa.")
 
 
+def load_exponent(texture: str, calibration) -> float:
+    """Exponent n of mu ~ F^n on ``texture`` over :data:`LOADS` (least squares in log-log).
+
+    Parameters
+    ----------
+    texture : str
+        A bundled texture.
+    calibration : ModelCalibration
+        The calibration :func:`tactile_friction.predict` applies.
+    """
+    f = np.array(LOADS)
+    mu = predict(texture=texture, normal_load=f, calibration=calibration).friction_coefficient
+    return float(np.polyfit(np.log(f), np.log(np.asarray(mu, dtype=float)), 1)[0])
+
+
+_EXPONENTS: dict[int, tuple] = {}
+
+
+def _exponents(calibration) -> dict[str, float]:
+    """n of every metal texture with one calibration (computed once per calibration object)."""
+    key = id(calibration)
+    if key not in _EXPONENTS:
+        _EXPONENTS[key] = (calibration, {m: load_exponent(m, calibration)
+                                         for m in METAL_TEXTURES})
+    return _EXPONENTS[key][1]
+
+
 @cache
-def _paper_d_exponents() -> list[float]:
-    f = np.array([0.5, 1.0, 2.0])
-    return [float(np.polyfit(np.log(f), np.log(calibrated_chain(name, f).friction_coefficient),
-                             1)[0])
-            for name in ("m1", "m2", "m3", "m4")]
+def _law_fits():
+    return compare_laws()
+
+
+def load_exponent_table() -> dict:
+    """n on m1-m4 for every law of :data:`tactile_friction.friction.SHEAR_LAWS`, each calibrated
+    on the five dry textures of Ch 4.2 (:func:`~tactile_friction.calibration.compare_laws`),
+    with Paper D's measured exponents; the row of the default law is marked."""
+    fits = _law_fits()
+    rows = []
+    for law in fits.laws:
+        cal = calibration_from_fit(fits, law.name)
+        rows.append({"law": law.name, "default": law.name == fits.best,
+                     "loo_mean_abs_relative_error": law.loo_mean_abs_relative_error,
+                     "calibration": cal.provenance, "exponents": _exponents(cal)})
+    return {"loads": list(LOADS), "textures": list(METAL_TEXTURES),
+            "measured": {"metal textures m1-m4": [-0.83, -0.65],
+                         "source": "Paper D Sec 3.2: power n from -0.83 to -0.65"},
+            "smooth": {"measured": -0.36, "computed": None,
+                       "why": "the model has no smooth-surface level: the fingerpad chain needs "
+                              "asperities (a tip radius and a spacing), so the smooth reference "
+                              "of Paper D (mu ~ F^-0.36) is not computed"},
+            "laws": rows}
+
+
+def _texture_exponent(end: int, measured: float, calibration=None) -> Computed:
+    cal = resolve_calibration(calibration)
+    n = _exponents(cal)
+    name = (min, max)[end](n, key=n.get)
+    which = ("the given calibration (law '{}')" if calibration is not None
+             else "the default calibration (law '{}')").format(cal.shear_law.name)
+    ends = (f"{name} gives the {('most', 'least')[end]} negative n of the four; compared with the "
+            f"{('most', 'least')[end]} negative measured value, {measured:g}.")
+    return Computed(n[name], _PD_NOTE.format(which=which, held=_HELD, ends=ends),
+                    measured=measured, held_out=True, calibration=cal.provenance,
+                    inputs={"texture": name, "normal_load": list(LOADS)})
 
 
 def checks() -> list[CheckSpec]:
@@ -53,7 +128,7 @@ def checks() -> list[CheckSpec]:
         _check("paperD.E-min", "Minimum modulus for elastic asperity contact, R/lambda = 0.017, "
                "2 N, 60 mm^2 (Eq 8)", "MPa", _e_min),
         _check("paperD.texture-exponent-min", f"Most negative {metal}", "1",
-               lambda: Computed(min(_paper_d_exponents()), _PD_NOTE)),
+               partial(_texture_exponent, 0, -0.83), section="prediction", calibrated=True),
         _check("paperD.texture-exponent-max", f"Least negative {metal}", "1",
-               lambda: Computed(max(_paper_d_exponents()), _PD_NOTE)),
+               partial(_texture_exponent, 1, -0.65), section="prediction", calibrated=True),
     ]

@@ -1,4 +1,10 @@
-"""Level 1 checks: skin elasticity, E*_eff(a) of the forearm (Ch 2.2.1, Ch 2.3, Paper B)."""
+"""Level 1 checks: skin elasticity, E*_eff(a) of the forearm (Ch 2.2.1, Ch 2.3, Paper B).
+
+Reproduction checks: E*_eff(a) of Eq 2.9-2.10 with Table 2.1, called as the thesis's formula
+(:func:`~tactile_friction.skin.layered.layered_effective_modulus` with the Table 2.1 layers),
+whatever skin model the package ships as its default. The two Ch 2.3 power-law constants are
+context checks: their units are not printed (see ``_CH23_WHY``).
+"""
 
 from __future__ import annotations
 
@@ -8,6 +14,7 @@ import numpy as np
 
 from ...models.probe_on_skin import THESIS_CH23_LAWS, probe_on_forearm
 from ...skin import LayeredSkin, length_scale_from_indentation, skin_preset
+from ...skin.layered import layered_effective_modulus
 from .probe import PROBE_SHEAR_STRENGTH
 from .registry import CheckSpec, Computed, printed_check
 
@@ -22,8 +29,14 @@ def _dry_skin() -> LayeredSkin:
     return skin_preset("forearm-dry")
 
 
+def _eq_2_9(a):
+    """E*_eff(a) of Eq 2.9-2.10 with the dry layers of Table 2.1 [Pa]."""
+    s = _dry_skin()
+    return layered_effective_modulus(a, s.thicknesses, s.moduli, s.substrate_modulus)
+
+
 def _modulus(a: float) -> float:
-    return float(_dry_skin().effective_modulus(a))
+    return float(_eq_2_9(a))
 
 
 def _modulus_1um():
@@ -31,7 +44,7 @@ def _modulus_1um():
 
 
 def _modulus_mm():
-    e = _dry_skin().effective_modulus(np.geomspace(1e-3, 3e-3, 50)) / 1e3
+    e = _eq_2_9(np.geomspace(1e-3, 3e-3, 50)) / 1e3
     return Computed(float(e.min()), (
         f"E*_eff is {e.min():.1f}-{e.max():.1f} kPa over 1-3 mm. 'Several kPa' is read as 1-20 "
         "kPa; the in vivo literature of Ch 2.2.1 spans 5-53 kPa."))
@@ -58,7 +71,9 @@ def _paper_b_large():
 @cache
 def _probe_fit():
     loads = np.geomspace(0.01, 2.0, 20)
-    return probe_on_forearm(7.8e-3, loads, shear_strength=PROBE_SHEAR_STRENGTH)
+    # the power laws fitted to Eq 2.9 over the contact radii of the probe (independent of tau)
+    return probe_on_forearm(7.8e-3, loads, shear_strength=PROBE_SHEAR_STRENGTH,
+                            skin=_dry_skin(), laws="fitted", adhesion="macro")
 
 
 def _exp_macro():
@@ -78,9 +93,17 @@ def _exp_micro():
                     "Fit over the scale of surface roughness (< 10 um, Ch 2.2.1); within 10%.")
 
 
+_CH23_WHY = (
+    " Context, not reproduction: the text prints C0 and Ci without units, so there is no printed "
+    "precision to reproduce them at; the unit-free part of the same fit, the exponents alpha and "
+    "beta, is reproduced by skin.exponent-macro and skin.exponent-meso (which agree). This check "
+    "states how the constants, read in SI, relate to the curve the thesis says they describe "
+    "(docs/errata.md, 'Units of the Ch 2.3 power-law constants').")
+
+
 def _ch23(law: int, a: float, note: str) -> Computed:
     """Ch 2.3 law ``law`` (0 macro, 1 meso) read in SI at ``a``, against the layered curve."""
-    return Computed(float(THESIS_CH23_LAWS[law].modulus(a)) / 1e3, note,
+    return Computed(float(THESIS_CH23_LAWS[law].modulus(a)) / 1e3, note + _CH23_WHY,
                     reference=_modulus(a) / 1e3)
 
 
@@ -114,7 +137,7 @@ def checks() -> list[CheckSpec]:
         _check("skin.exponent-micro", "Micro power-law exponent of E*_eff (fit over 1-10 um)", "1",
                _exp_micro),
         _check("skin.ch23-meso-constant", "Ch 2.3 meso law Ci = 6, beta = -0.64 read in SI, "
-               "against the layered curve at a = 50 um", "kPa", _ch23_meso),
+               "against the layered curve at a = 50 um", "kPa", _ch23_meso, section="context"),
         _check("skin.ch23-macro-constant", "Ch 2.3 macro law C0 = 1e5, alpha = 0.47 read in SI, "
-               "against the layered curve at a = 3 mm", "kPa", _ch23_macro),
+               "against the layered curve at a = 3 mm", "kPa", _ch23_macro, section="context"),
     ]
