@@ -32,6 +32,20 @@ def _listed(results, heading: str) -> list[str]:
     return lines
 
 
+def _prediction_groups(results) -> list[str]:
+    """One line per model level: held-out points, mean |relative error|, how many agree."""
+    groups: dict[str, list] = {}
+    for r in results:
+        if r.section == "prediction" and r.held_out and r.relative_error is not None:
+            groups.setdefault(r.group, []).append(r)
+    lines = ["  held-out predictions by level (mean |relative error|, agreeing):"] if groups else []
+    for group, rs in groups.items():
+        err = sum(abs(r.relative_error) for r in rs) / len(rs)
+        lines.append(f"    {group:<22} {len(rs):>3} points  {err:>6.1%}  "
+                     f"{sum(r.agrees for r in rs)} agree")
+    return lines
+
+
 def _count(results, what: str) -> str:
     return f"1 {what} does" if len(results) == 1 else f"{len(results)} {what}s do"
 
@@ -75,6 +89,7 @@ def run_validate(args) -> int:
     if calibration is not None:
         lines.append(f"  calibration: {calibration.provenance} (the Ch 4.2 textures are not "
                      "counted as held out: the file's data are not known)")
+    lines += _prediction_groups(results)
     lines += _listed(failing, f"  {_count(failing, 'reproduction check')} not agree (the notes "
                               "in the report say why):")
     context = [r for r in results if r.section == "context" and not r.agrees]
