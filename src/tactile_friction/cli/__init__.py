@@ -18,7 +18,7 @@ from collections.abc import Sequence
 
 from .. import __version__
 from ..units import InputError
-from . import design, measurement, model, validate
+from . import design, measurement, model, stresses, validate
 from ._output import use_agg_backend
 
 __all__ = ["build_parser", "main"]
@@ -46,6 +46,7 @@ def build_parser() -> argparse.ArgumentParser:
     validate.add_parsers(sub)
     measurement.add_parsers(sub)
     design.add_parsers(sub)
+    stresses.add_parsers(sub)
     return parser
 
 

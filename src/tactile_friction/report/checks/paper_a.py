@@ -6,7 +6,11 @@ from functools import partial
 
 import numpy as np
 
-from ...contact import hertz_max_pressure, max_surface_tensile_stress, max_von_mises_stress
+from ...contact import (
+    hertz_max_pressure,
+    max_surface_tensile_stress,
+    trailing_edge_von_mises_shear_stress,
+)
 from ...friction import lipid_film_thickness, pressure_dependent_shear_strength, viscous_shear_strength
 from .registry import CheckSpec, Computed, printed_check
 
@@ -25,7 +29,8 @@ def _tensile():
 
 
 def _von_mises():
-    return Computed(float(max_von_mises_stress(_F, _A, 1.0)) / float(hertz_max_pressure(_F, _A)),
+    return Computed(float(trailing_edge_von_mises_shear_stress(_F, _A, 1.0))
+                    / float(hertz_max_pressure(_F, _A)),
                     "Eq 8.")
 
 
