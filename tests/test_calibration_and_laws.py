@@ -84,10 +84,55 @@ def test_passing_the_default_explicitly_gives_the_identical_result():
                    work_of_adhesion="20 mN/m", calibration=best_calibration())
     assert a.friction_coefficient == b.friction_coefficient == c.friction_coefficient
     assert a.inputs["calibration"] == b.inputs["calibration"]
-    # another beta refits the laws at that beta (the calibration says so)
+    # another beta is applied with the one calibration (fitted at 0.55), element by element
     d = tf.predict(texture="R2-L20", loss_fraction=0.3)
-    assert "beta = 0.3" in d.inputs["calibration"]
-    assert resolve_calibration(loss_fraction=0.3).loss_fraction == 0.3
+    e = tf.predict(texture="R2-L20", loss_fraction=[0.3, 0.55])
+    assert float(d.friction_coefficient) == pytest.approx(float(e.friction_coefficient[0]),
+                                                          rel=1e-14)
+    assert float(e.friction_coefficient[1]) == pytest.approx(float(a.friction_coefficient),
+                                                             rel=1e-14)
+    assert resolve_calibration() is best_calibration()
+
+
+def test_a_calibration_applies_its_law_beta_and_w12_in_every_command(tmp_path):
+    """A calibration fitted with beta and W12 gives the same mu in predict, sweep, variability
+    (its median without spread) and design."""
+    from dataclasses import replace
+
+    from tactile_friction.design import design_textures
+    from tactile_friction.sweep import sweep
+    from tactile_friction.variability import prediction_band
+
+    cal = replace(best_calibration(), loss_fraction=0.4, work_of_adhesion={"normal": 0.025})
+    ref = tf.predict(tip_radius=5e-6, spacing=50e-6, calibration=cal)
+    assert ref.inputs["loss_fraction"] == 0.4 and ref.inputs["work_of_adhesion"] == 0.025
+    mu = float(ref.friction_coefficient)
+    ds = sweep({"tip_radius": [5e-6, 6e-6]}, {"spacing": 50e-6, "normal_load": 1.0},
+               calibration=cal)
+    assert float(ds["friction_coefficient"].values.ravel()[0]) == pytest.approx(mu, rel=1e-12)
+    band = prediction_band(5e-6, 50e-6, 1.0, samples=3, parameters=(), calibration=cal)
+    assert float(band.median) == pytest.approx(mu, rel=1e-12)
+    designs = design_textures((mu - 0.02, mu + 0.02), samples=5, top=50, calibration=cal,
+                              tip_radius_range=(4e-6, 6e-6), spacing_range=(40e-6, 60e-6))
+    for d in designs:
+        again = tf.predict(tip_radius=d.tip_radius, spacing=d.spacing, calibration=cal)
+        assert d.friction_coefficient == pytest.approx(float(again.friction_coefficient),
+                                                       rel=1e-12)
+    with pytest.raises(tf.InputError, match="calibration applies only when no shear strength"):
+        tf.predict(texture="R5-L50", shear_strength=2e6, calibration=cal)
+
+
+def test_a_sweep_point_equals_predict_at_that_point():
+    from tactile_friction.sweep import sweep
+
+    ds = sweep({"loss_fraction": [0.3, 0.55, 0.8], "skin": ["cleaned", "hydrated"]},
+               {"tip_radius": 5e-6, "spacing": 20e-6, "normal_load": 1.0})
+    for i, beta in enumerate((0.3, 0.55, 0.8)):
+        for j, skin in enumerate(("cleaned", "hydrated")):
+            mu = float(tf.predict(tip_radius=5e-6, spacing=20e-6, loss_fraction=beta,
+                                  skin=skin).friction_coefficient)
+            got = float(ds["friction_coefficient"].isel(loss_fraction=i, skin=j).values)
+            assert got == pytest.approx(mu, rel=1e-12)
 
 
 def test_calibration_file_round_trip_and_use(tmp_path):

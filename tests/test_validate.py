@@ -501,13 +501,22 @@ def test_exit_status_follows_the_reproduction_checks(only, status, tmp_path, cap
 def test_reproduction_does_not_use_the_default_calibration(monkeypatch):
     """Reproduction checks use the thesis's formulas whatever the shipped defaults become."""
     import tactile_friction.api as api
+    import tactile_friction.calibration as calibration
+    from tactile_friction.friction import SHEAR_LAWS
 
     def refuse(*args, **kwargs):
         raise AssertionError("a reproduction check used the default model")
 
-    monkeypatch.setattr(api, "resolve_shear_law", refuse)
+    monkeypatch.setattr(api, "resolve_model_inputs", refuse)
+    for name in ("best_calibration", "compare_laws", "fit_law", "held_out_calibration",
+                 "resolve_calibration", "resolve_model_inputs"):
+        monkeypatch.setattr(calibration, name, refuse)
+    for name, cls in SHEAR_LAWS.items():          # only the thesis's constant tau may be used
+        if name != "constant":
+            monkeypatch.setattr(cls, "evaluate", refuse)
     specs = [c for c in CHECKS if c.section == "reproduction"]
-    assert all(r.section == "reproduction" for r in run_checks(specs))
+    results = run_checks(specs)
+    assert len(results) == len(specs) and all(r.section == "reproduction" for r in results)
 
 
 def test_a_given_calibration_is_used_and_not_held_out(tmp_path):

@@ -6,7 +6,7 @@ from .bodies.condition import skin_condition
 from .bodies.finger import Fingerpad
 from .bodies.finger_file import resolve_finger
 from .bodies.texture import texture_preset
-from .calibration import DEFAULT_LOSS_FRACTION, resolve_shear_law
+from .calibration import resolve_model_inputs
 from .friction import ShearLaw
 from .friction import shear_law as make_shear_law
 from .models.finger_on_texture import FingerTextureResult, finger_on_texture
@@ -63,9 +63,10 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
     (:func:`tactile_friction.calibration.resolve_calibration`, the one place where it is
     settled): ``calibration`` if given (its law, and its loss fraction and works of adhesion
     unless given here), else the shear-strength law with the lowest leave-one-out error on the
-    thesis's dry-skin measurements, fitted at the loss fraction used (0.55 by default, so that
-    passing 0.55 gives the identical result). Its provenance is recorded in
-    ``result.inputs["calibration"]``.
+    thesis's dry-skin measurements, fitted at beta = 0.55 (so that passing the defaults
+    explicitly gives the identical result; another loss fraction is applied with that law, and
+    ``tactile fit --loss-fraction B --output FILE`` calibrates at another one). Its provenance
+    is recorded in ``result.inputs["calibration"]`` (:func:`resolve_model_inputs`).
     """
     tex = texture_preset(texture) if texture is not None else None
     if tip_radius is None:
@@ -99,18 +100,17 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
     else:
         law = shear_law if isinstance(shear_law, ShearLaw) or shear_law is None else \
             make_shear_law(shear_law, **shear_parameters)
-    tau, law, cal = resolve_shear_law(tau, law, calibration=calibration, loss_fraction=beta)
-    if cal is not None:
-        beta = cal.loss_fraction if beta is None else beta
-        w = cal.work_of_adhesion.get(cond.name) if w is None else w
-    beta = DEFAULT_LOSS_FRACTION if beta is None else beta
-    w = cond.work_of_adhesion if w is None else w
+    settled = resolve_model_inputs(tau, law, calibration=calibration, loss_fraction=beta,
+                                   work_of_adhesion=w, skin=cond.name)
+    cal = settled.calibration
 
     heights = {}
     if tex is not None:
         heights = {"asperity_height": tex.asperity_height, "saddle_height": tex.saddle_height}
-    result = finger_on_texture(r, lam, f, work_of_adhesion=w, shear_strength=tau,
-                               shear_law=law, loss_fraction=beta, finger=fp,
+    result = finger_on_texture(r, lam, f, work_of_adhesion=settled.work_of_adhesion,
+                               shear_strength=settled.shear_strength,
+                               shear_law=settled.shear_law,
+                               loss_fraction=settled.loss_fraction, finger=fp,
                                deformation_load=deformation_load, **heights)
     result.inputs.update({"skin": cond.name, "texture": texture})
     if cal is not None:

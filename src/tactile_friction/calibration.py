@@ -48,10 +48,11 @@ from .models.finger_on_texture import (
 from .units import InputError
 
 __all__ = ["Calibration", "DEFAULT_LOSS_FRACTION", "FitData", "FitResult", "LawFit",
-           "ModelCalibration", "best_calibration", "calibration_from_fit", "compare_laws",
-           "default_calibration", "fit_law", "held_out_calibration", "load_fit_data", "parity_plot",
+           "ModelCalibration", "ModelInputs", "best_calibration", "calibration_from_fit",
+           "compare_laws", "default_calibration", "fit_law", "held_out_calibration",
+           "load_fit_data", "parity_plot",
            "per_sample_shear_strength", "read_calibration_file", "resolve_calibration",
-           "resolve_shear_law", "thesis_fit_data", "write_calibration_file"]
+           "resolve_model_inputs", "thesis_fit_data", "write_calibration_file"]
 
 
 # -- data ---------------------------------------------------------------------------------------
@@ -447,6 +448,7 @@ class ModelCalibration:
     provenance: str
     work_of_adhesion: dict = field(default_factory=dict)   # skin state -> W12 [N/m], if fitted
     points: int = 0
+    finger: str = "thesis-index"              # the finger of the calibration data
 
     def as_json(self) -> dict:
         """The calibration as written to a calibration file (SI)."""
@@ -454,7 +456,7 @@ class ModelCalibration:
                 "parameters": self.shear_law.parameters(), "loss_fraction": self.loss_fraction,
                 "work_of_adhesion": dict(self.work_of_adhesion),
                 "loo_mean_abs_relative_error": self.loo_mean_abs_relative_error,
-                "points": self.points, "provenance": self.provenance}
+                "points": self.points, "finger": self.finger, "provenance": self.provenance}
 
 
 def calibration_from_fit(result: FitResult, law: str | None = None,
@@ -482,11 +484,11 @@ def calibration_from_fit(result: FitResult, law: str | None = None,
                   f"{source} (beta = {beta:g}, W12 = "
                   + (", ".join(f"{s} {v * 1e3:.3g} mN/m" for s, v in w.items()) if w else
                      f"{DEFAULT_WORK_OF_ADHESION * 1e3:g} mN/m for normal skin")
-                  + f"); {'best' if fit.name == result.best else 'one'} of "
+                  + f"; finger {result.finger}); {'best' if fit.name == result.best else 'one'} of "
                   f"{', '.join(f.name for f in result.laws)} by leave-one-out error "
                   f"({fit.loo_mean_abs_relative_error:.1%}); see 'tactile fit'")
     return ModelCalibration(fit.shear_law(), float(beta), fit.loo_mean_abs_relative_error,
-                            provenance, w, len(result.data))
+                            provenance, w, len(result.data), result.finger)
 
 
 @lru_cache(maxsize=16)
@@ -566,51 +568,77 @@ def read_calibration_file(path) -> ModelCalibration:
     try:
         law = shear_law(doc["shear_law"], **doc["parameters"])
         beta = float(doc["loss_fraction"])
-        w = {str(k): float(v) for k, v in doc.get("work_of_adhesion", {}).items()}
-    except (KeyError, TypeError, ValueError) as exc:
+        w = {}
+        for k, v in doc.get("work_of_adhesion", {}).items():
+            try:
+                w[str(k)] = float(v)
+            except (TypeError, ValueError):
+                raise InputError(f"calibration = {str(p)!r}: work_of_adhesion[{k}] = {v!r} is "
+                                 "not a number (N/m)") from None
+    except InputError:
+        raise
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
         raise InputError(f"calibration = {str(p)!r}: missing or bad entry {exc}") from None
     if not 0.0 <= beta <= 1.0:
         raise InputError(f"calibration = {str(p)!r}: loss_fraction = {beta:g} is out of range: "
                          "expected 0 to 1")
     return ModelCalibration(law, beta, float(doc.get("loo_mean_abs_relative_error", "nan")),
                             f"{doc.get('provenance', '')} (file {p})", w,
-                            int(doc.get("points", 0)))
+                            int(doc.get("points", 0)), str(doc.get("finger", "thesis-index")))
 
 
-def resolve_calibration(calibration=None, loss_fraction=None) -> ModelCalibration:
-    """The one place where the default calibration is settled.
+def resolve_calibration(calibration=None) -> ModelCalibration:
+    """The one place where the calibration is settled.
 
     Parameters
     ----------
     calibration : ModelCalibration, str or os.PathLike, optional
-        A calibration, or a file from ``tactile fit --output``; the best law on the thesis's
-        dry-skin data (:func:`best_calibration`) by default.
-    loss_fraction : float or array_like, optional
-        beta [-] the prediction uses. With the default calibration the laws are fitted at this
-        beta (one value; an array of several values uses the calibration at 0.55 and says so);
-        a given calibration is used as fitted.
+        A calibration, or a file from ``tactile fit --output``; by default the best law on the
+        thesis's dry-skin data fitted at beta = 0.55 (:func:`best_calibration`). To calibrate at
+        another loss fraction, fit at it (``tactile fit --loss-fraction 0.3 --output FILE``).
     """
     if isinstance(calibration, ModelCalibration):
         return calibration
     if calibration is not None:
         return read_calibration_file(calibration)
-    if loss_fraction is None:
-        return best_calibration()
-    values = np.unique(np.asarray(loss_fraction, dtype=float))
-    if values.size == 1:
-        return best_calibration(float(values[0]))
-    cal = best_calibration()
-    return replace(cal, provenance=cal.provenance + f"; fitted at beta = {cal.loss_fraction:g}, "
-                   "applied with the given loss fractions")
+    return best_calibration()
 
 
-def resolve_shear_law(shear_strength=None, shear_law: ShearLaw | None = None, *,
-                      calibration=None, loss_fraction=None):
-    """The shear-strength inputs of a chain, with the calibration filled in when neither is
-    given.
+@dataclass(frozen=True)
+class ModelInputs:
+    """The friction inputs of a chain with every default settled: what was given, else the
+    calibration's (its law, loss fraction and works of adhesion), else the defaults."""
 
-    Returns ``(shear_strength, shear_law, calibration)``: what was given (and None), or the
-    law of :func:`resolve_calibration` and that calibration.
+    shear_strength: object        # Pa, or None with a law
+    shear_law: ShearLaw | None
+    loss_fraction: object         # -
+    work_of_adhesion: object      # N/m
+    calibration: ModelCalibration | None
+
+    def work_of_adhesion_of(self, skin: str) -> float:
+        """W12 [N/m] of another skin state, from the calibration if it fitted one (Ch 2.3
+        values otherwise).
+
+        Parameters
+        ----------
+        skin : str
+            A skin state (``cleaned``, ``normal``, ``hydrated``).
+        """
+        cond = skin_condition(skin)
+        if self.calibration is not None and cond.name in self.calibration.work_of_adhesion:
+            return self.calibration.work_of_adhesion[cond.name]
+        return cond.work_of_adhesion
+
+
+def resolve_model_inputs(shear_strength=None, shear_law: ShearLaw | None = None, *,
+                         calibration=None, loss_fraction=None, work_of_adhesion=None,
+                         skin: str = "normal") -> ModelInputs:
+    """Settle the friction inputs of a chain, the same way for every command and the API.
+
+    With neither ``shear_strength`` nor ``shear_law`` the calibration of
+    :func:`resolve_calibration` supplies the law, and, where not given, the loss fraction and
+    the work of adhesion of ``skin`` it was fitted with. A calibration given together with a
+    shear strength or law is refused (it would be ignored).
 
     Parameters
     ----------
@@ -620,13 +648,26 @@ def resolve_shear_law(shear_strength=None, shear_law: ShearLaw | None = None, *,
         A law object of :data:`tactile_friction.friction.SHEAR_LAWS`.
     calibration : ModelCalibration, str or os.PathLike, optional
         As for :func:`resolve_calibration`.
-    loss_fraction : float or array_like, optional
-        As for :func:`resolve_calibration`.
+    loss_fraction : array_like, optional
+        beta [-]; the calibration's, or 0.55 (Ch 4.2).
+    work_of_adhesion : array_like, optional
+        W12 [N/m]; the calibration's for ``skin`` if it fitted one, else that of ``skin``
+        (Ch 2.3).
+    skin : str
+        Skin state whose work of adhesion applies when none is given.
     """
+    cal = None
     if shear_strength is None and shear_law is None:
-        cal = resolve_calibration(calibration, loss_fraction)
-        return None, cal.shear_law, cal
-    return shear_strength, shear_law, None
+        cal = resolve_calibration(calibration)
+        shear_law = cal.shear_law
+    elif calibration is not None:
+        raise InputError("calibration applies only when no shear strength or shear law is "
+                         "given: give one or the other")
+    inputs = ModelInputs(shear_strength, shear_law, None, None, cal)
+    beta = loss_fraction if loss_fraction is not None else (
+        cal.loss_fraction if cal is not None else DEFAULT_LOSS_FRACTION)
+    w = work_of_adhesion if work_of_adhesion is not None else inputs.work_of_adhesion_of(skin)
+    return replace(inputs, loss_fraction=beta, work_of_adhesion=w)
 
 
 def parity_plot(result: FitResult) -> bytes:

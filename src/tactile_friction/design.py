@@ -19,11 +19,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .bodies.condition import SKIN_CONDITIONS, skin_condition
+from .bodies.condition import SKIN_CONDITIONS
 from .bodies.finger import Fingerpad
 from .bodies.finger_file import resolve_finger
-from .calibration import resolve_shear_law
-from .models.finger_on_texture import DEFAULT_LOSS_FRACTION, finger_on_texture
+from .calibration import resolve_model_inputs
+from .models.finger_on_texture import finger_on_texture
 from .units import InputError
 from .variability import VARIABLE_INPUTS, friction_coefficient_draws, sample_inputs
 
@@ -99,20 +99,22 @@ def design_textures(target, *, tolerance: float = 0.05, normal_load: float = 1.0
     if grid < 2 or top < 1:
         raise InputError("grid must be >= 2 and top >= 1")
     fp = resolve_finger(finger)
-    shear_strength, shear_law, _ = resolve_shear_law(shear_strength, shear_law,
-                                                     calibration=calibration)
-    w_target = skin_condition(skin).work_of_adhesion
+    settled = resolve_model_inputs(shear_strength, shear_law, calibration=calibration,
+                                   skin=skin)
+    shear_strength, shear_law = settled.shear_strength, settled.shear_law
+    w_target, beta = settled.work_of_adhesion, settled.loss_fraction
     r = np.geomspace(*tip_radius_range, grid)[:, None]
     lam = np.geomspace(*spacing_range, grid)[None, :]
     # the tallest allowed asperities leave the most room above the saddle points
     h = asperity_height_range[1]
     common = dict(shear_law=shear_law, shear_strength=shear_strength, finger=fp,
-                  asperity_height=h, saddle_height=SADDLE_FRACTION * h)
+                  loss_fraction=beta, asperity_height=h, saddle_height=SADDLE_FRACTION * h)
     nominal = finger_on_texture(r, lam, normal_load, work_of_adhesion=w_target, **common)
     mu = np.asarray(nominal.friction_coefficient)
     ok = (mu >= lo) & (mu <= hi) & np.asarray(nominal.valid)
-    states = {name: finger_on_texture(r, lam, normal_load, work_of_adhesion=c.work_of_adhesion,
-                                      **common) for name, c in SKIN_CONDITIONS.items()}
+    states = {name: finger_on_texture(r, lam, normal_load,
+                                      work_of_adhesion=settled.work_of_adhesion_of(name),
+                                      **common) for name in SKIN_CONDITIONS}
     ii, jj = np.nonzero(ok)
     if ii.size == 0:
         return []
@@ -124,8 +126,7 @@ def design_textures(target, *, tolerance: float = 0.05, normal_load: float = 1.0
     draws = sample_inputs(samples, seed=seed, parameters=params, finger=fp)
     mc = friction_coefficient_draws(draws, cand_r, cand_l, normal_load, shear_law=shear_law,
                                     shear_strength=shear_strength, finger=fp,
-                                    work_of_adhesion=w_target,
-                                    loss_fraction=DEFAULT_LOSS_FRACTION)
+                                    work_of_adhesion=w_target, loss_fraction=beta)
     prob = np.mean((mc >= lo) & (mc <= hi), axis=0)
     p05, p95 = np.nanpercentile(mc, [5, 95], axis=0)
     dep = np.max([np.abs(np.asarray(st.friction_coefficient)[ii, jj] - centre)

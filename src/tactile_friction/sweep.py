@@ -19,13 +19,10 @@ import math
 import numpy as np
 
 from . import __version__
-from .bodies.condition import skin_condition
 from .bodies.finger import Fingerpad
 from .bodies.finger_file import resolve_finger
-from .calibration import resolve_shear_law
+from .calibration import resolve_model_inputs
 from .models.finger_on_texture import (
-    DEFAULT_LOSS_FRACTION,
-    DEFAULT_WORK_OF_ADHESION,
     FingerTextureResult,
     finger_on_texture,
 )
@@ -42,28 +39,30 @@ _FIELDS = [f.name for f in dataclasses.fields(FingerTextureResult)
 _UNITS = FingerTextureResult.units()
 
 
-def _inputs(axes, fixed, index_arrays):
-    """Model inputs for flat grid indices, one array per input (others fixed)."""
+def _inputs(axes, fixed, index_arrays, w_by_skin):
+    """Model inputs for flat grid indices, one array per input (others fixed); a skin axis
+    gives the work of adhesion of each state (``w_by_skin``, settled with the calibration)."""
     vals = dict(fixed)
     for (name, coord), idx in zip(axes.items(), index_arrays, strict=True):
         vals[name] = np.asarray(coord)[idx]
     if "skin" in vals:
         skins = np.asarray(vals.pop("skin"))
         if "work_of_adhesion" not in axes:
-            lookup = {s: skin_condition(s).work_of_adhesion for s in np.unique(skins)}
-            vals["work_of_adhesion"] = np.vectorize(lookup.get, otypes=[float])(skins)
+            vals["work_of_adhesion"] = np.vectorize(w_by_skin.get, otypes=[float])(skins)
     return vals
 
 
-def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, beta):
+def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, defaults):
     flat = np.arange(start, stop)
     idx = np.unravel_index(flat, shape)
-    v = _inputs(axes, fixed, idx)
+    v = _inputs(axes, fixed, idx, defaults["w_by_skin"])
+    v = {"loss_fraction": defaults["loss_fraction"],
+         "work_of_adhesion": defaults["work_of_adhesion"], **v}
     tau = v.get("shear_strength")
     res = finger_on_texture(v["tip_radius"], v["spacing"], v["normal_load"],
-                            work_of_adhesion=v.get("work_of_adhesion", DEFAULT_WORK_OF_ADHESION),
+                            work_of_adhesion=v["work_of_adhesion"],
                             shear_strength=tau, shear_law=None if tau is not None else law,
-                            loss_fraction=v.get("loss_fraction", beta),
+                            loss_fraction=v["loss_fraction"],
                             finger=finger)
     n = stop - start
     out = {f: np.broadcast_to(np.asarray(getattr(res, f), dtype=float), (n,)).copy()
@@ -81,9 +80,8 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, beta):
                                seed=np.random.default_rng([seed, start]) if seed is not None
                                else None, parameters=varying, shear_strength=tau,
                                shear_law=None if tau is not None else law,
-                               work_of_adhesion=v.get("work_of_adhesion",
-                                                      DEFAULT_WORK_OF_ADHESION),
-                               loss_fraction=v.get("loss_fraction", beta),
+                               work_of_adhesion=v["work_of_adhesion"],
+                               loss_fraction=v["loss_fraction"],
                                finger=finger)
         out["friction_coefficient_p05"] = np.broadcast_to(band.p05, (n,)).copy()
         out["friction_coefficient_median"] = np.broadcast_to(band.median, (n,)).copy()
@@ -93,7 +91,8 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, beta):
 
 def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
           progress: bool = False, scheduler: str | None = None, samples: int = 0, seed=None,
-          finger: Fingerpad | str = "thesis-index", shear_law=None, calibration=None):
+          finger: Fingerpad | str = "thesis-index", shear_law=None, calibration=None,
+          skin: str = "normal"):
     """Evaluate the chain on the outer product of ``axes`` (see the module docstring).
 
     Parameters
@@ -120,6 +119,9 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
     calibration : ModelCalibration, str or os.PathLike, optional
         Calibration applied when no shear strength or law is given (a file from
         ``tactile fit --output``; the default calibration otherwise).
+    skin : str
+        Skin state whose work of adhesion applies when it is neither swept nor fixed (and no
+        ``skin`` axis is given).
 
     Returns
     -------
@@ -146,13 +148,16 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
         if v.ndim != 1 or v.size == 0:
             raise InputError(f"{k}: a sweep axis needs a non-empty 1-D list of values")
     fp = resolve_finger(finger)
-    law, provenance, beta = shear_law, None, DEFAULT_LOSS_FRACTION
-    if "shear_strength" not in axes and "shear_strength" not in fixed:
-        _, law, cal = resolve_shear_law(None, shear_law, calibration=calibration,
-                                        loss_fraction=fixed.get("loss_fraction"))
-        if cal is not None:
-            provenance = cal.provenance
-            beta = cal.loss_fraction         # the beta the law was fitted with, unless given
+    swept_tau = "shear_strength" in axes or "shear_strength" in fixed
+    # a swept or fixed shear strength stands for the constant law (the 1.0 only marks it given)
+    settled = resolve_model_inputs(1.0 if swept_tau else None, None if swept_tau else shear_law,
+                                   calibration=calibration, skin=skin)
+    law = None if swept_tau else settled.shear_law
+    provenance = None if settled.calibration is None else settled.calibration.provenance
+    skins = [str(s) for s in axes.get("skin", [])]
+    defaults = {"loss_fraction": settled.loss_fraction,
+                "work_of_adhesion": settled.work_of_adhesion,
+                "w_by_skin": {s: settled.work_of_adhesion_of(s) for s in skins}}
     shape = tuple(v.size for v in axes.values())
     total = math.prod(shape)
     bounds = [(s, min(s + chunk_points, total)) for s in range(0, total, chunk_points)]
@@ -168,11 +173,11 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
         from tqdm import tqdm
 
         for s, e in tqdm(bounds, desc="tactile sweep", unit="chunk", disable=not progress):
-            store(*_chunk(axes, fixed, shape, s, e, law, fp, samples, seed, beta))
+            store(*_chunk(axes, fixed, shape, s, e, law, fp, samples, seed, defaults))
     else:
         import dask
 
-        tasks = [dask.delayed(_chunk)(axes, fixed, shape, s, e, law, fp, samples, seed, beta)
+        tasks = [dask.delayed(_chunk)(axes, fixed, shape, s, e, law, fp, samples, seed, defaults)
                  for s, e in bounds]
         if scheduler in ("threads", "processes", "synchronous", "single-threaded"):
             results = dask.compute(*tasks, scheduler=scheduler)

@@ -16,11 +16,9 @@ import numpy as np
 
 from .bodies.finger import Fingerpad
 from .bodies.finger_file import resolve_finger
-from .calibration import resolve_shear_law
+from .calibration import resolve_model_inputs
 from .data import read_table
 from .models.finger_on_texture import (
-    DEFAULT_LOSS_FRACTION,
-    DEFAULT_WORK_OF_ADHESION,
     finger_on_texture,
 )
 from .units import InputError
@@ -111,7 +109,7 @@ def friction_coefficient_draws(samples: dict, tip_radius, spacing, normal_load, 
     one vectorised call over (draws, points). The chain takes one fingerpad, so draws of the
     finger geometry make one vectorised call per draw (a loop over draws, not over points).
     """
-    n = len(next(iter(samples.values())))
+    n = len(next(iter(samples.values()))) if samples else 1     # nothing drawn: one draw
     shape = np.broadcast(tip_radius, spacing, normal_load).shape
     draw_axis = (slice(None),) + (None,) * len(shape)
 
@@ -157,9 +155,9 @@ class Band:
 
 def prediction_band(tip_radius, spacing, normal_load, *, samples: int = 1000, seed=None,
                     parameters=VARIABLE_INPUTS, shear_strength=None, shear_law=None,
-                    work_of_adhesion=DEFAULT_WORK_OF_ADHESION,
-                    loss_fraction=DEFAULT_LOSS_FRACTION,
-                    finger: Fingerpad | str = "thesis-index", calibration=None) -> Band:
+                    work_of_adhesion=None, loss_fraction=None,
+                    finger: Fingerpad | str = "thesis-index", calibration=None,
+                    skin: str = "normal") -> Band:
     """Median and 5-95% band of mu over the population (Monte Carlo, reproducible with ``seed``).
 
     Parameters
@@ -175,31 +173,36 @@ def prediction_band(tip_radius, spacing, normal_load, *, samples: int = 1000, se
     shear_strength, shear_law : optional
         As in :func:`tactile_friction.models.finger_on_texture`; the best calibration if both
         are None.
-    work_of_adhesion, loss_fraction : float
-        Nominal values of the inputs that do not vary.
+    work_of_adhesion, loss_fraction : float, optional
+        Nominal values of the inputs that do not vary; by default the calibration's (W12 of
+        ``skin``, beta), else 20 mN/m and 0.55 (:func:`~tactile_friction.calibration.
+        resolve_model_inputs`).
     finger : Fingerpad or str
         Nominal finger.
     calibration : ModelCalibration, str or os.PathLike, optional
         Calibration applied when no shear strength or law is given (a file from
         ``tactile fit --output``; the default calibration otherwise).
+    skin : str
+        Skin state whose work of adhesion is nominal when none is given.
     """
     fp = resolve_finger(finger)
-    tau, law, _ = resolve_shear_law(shear_strength, shear_law, calibration=calibration,
-                                    loss_fraction=loss_fraction)
+    m = resolve_model_inputs(shear_strength, shear_law, calibration=calibration,
+                             loss_fraction=loss_fraction, work_of_adhesion=work_of_adhesion,
+                             skin=skin)
     draws = sample_inputs(samples, seed=seed, parameters=parameters, finger=fp)
-    mu = friction_coefficient_draws(draws, tip_radius, spacing, normal_load, shear_law=law,
-                                    shear_strength=tau, finger=fp,
-                                    work_of_adhesion=work_of_adhesion,
-                                    loss_fraction=loss_fraction)
+    mu = friction_coefficient_draws(draws, tip_radius, spacing, normal_load,
+                                    shear_law=m.shear_law, shear_strength=m.shear_strength,
+                                    finger=fp, work_of_adhesion=m.work_of_adhesion,
+                                    loss_fraction=m.loss_fraction)
     p05, p50, p95 = np.nanpercentile(mu, [5, 50, 95], axis=0)
     return Band(p50, p05, p95, samples, seed, tuple(parameters))
 
 
 def sensitivity(tip_radius, spacing, normal_load, *, base_samples: int = 256, seed=0,
                 parameters=VARIABLE_INPUTS, shear_strength=None, shear_law=None,
-                work_of_adhesion=DEFAULT_WORK_OF_ADHESION,
-                loss_fraction=DEFAULT_LOSS_FRACTION,
-                finger: Fingerpad | str = "thesis-index", calibration=None) -> list[dict]:
+                work_of_adhesion=None, loss_fraction=None,
+                finger: Fingerpad | str = "thesis-index", calibration=None,
+                skin: str = "normal") -> list[dict]:
     """Sobol indices of mu at one texture and load (SALib), ranked by total effect.
 
     Parameters
@@ -212,6 +215,8 @@ def sensitivity(tip_radius, spacing, normal_load, *, base_samples: int = 256, se
         Seed of the Sobol sequence scrambling.
     parameters, shear_strength, shear_law, work_of_adhesion, loss_fraction, finger, calibration
         As for :func:`prediction_band`.
+    skin : str
+        As for :func:`prediction_band`.
 
     Returns
     -------
@@ -223,16 +228,17 @@ def sensitivity(tip_radius, spacing, normal_load, *, base_samples: int = 256, se
     from SALib.sample import sobol as sobol_sample
 
     fp = resolve_finger(finger)
-    tau, law, _ = resolve_shear_law(shear_strength, shear_law, calibration=calibration,
-                                    loss_fraction=loss_fraction)
+    m = resolve_model_inputs(shear_strength, shear_law, calibration=calibration,
+                             loss_fraction=loss_fraction, work_of_adhesion=work_of_adhesion,
+                             skin=skin)
     names = list(parameters)
     problem = {"num_vars": len(names), "names": names, "bounds": [[0.0, 1.0]] * len(names)}
     u = sobol_sample.sample(problem, base_samples, calc_second_order=False, seed=seed)
     draws = _transform({n: u[:, i] for i, n in enumerate(names)}, fp)
     y = friction_coefficient_draws(draws, float(tip_radius), float(spacing), float(normal_load),
-                                   shear_law=law, shear_strength=tau, finger=fp,
-                                   work_of_adhesion=work_of_adhesion,
-                                   loss_fraction=loss_fraction).ravel()
+                                   shear_law=m.shear_law, shear_strength=m.shear_strength,
+                                   finger=fp, work_of_adhesion=m.work_of_adhesion,
+                                   loss_fraction=m.loss_fraction).ravel()
     res = sobol_analyze.analyze(problem, y, calc_second_order=False, seed=seed)
     out = [{"parameter": n, "S1": float(res["S1"][i]), "S1_conf": float(res["S1_conf"][i]),
             "ST": float(res["ST"][i]), "ST_conf": float(res["ST_conf"][i]),

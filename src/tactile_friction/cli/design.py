@@ -41,9 +41,11 @@ def run_fit(args) -> int:
         data = thesis_fit_data(tuple(s.strip() for s in args.thesis_skins.split(",")))
         source = "bundled thesis measurements (Ch 4.2)"
     laws = tuple(s.strip() for s in args.laws.split(",")) if args.laws else tuple(SHEAR_LAWS)
+    beta = float(quantity(args.loss_fraction, "--loss-fraction", "", minimum=0.0, maximum=1.0,
+                          min_inclusive=True))
     res = compare_laws(data, laws=laws, finger=args.finger,
                        fit_loss_fraction="loss_fraction" in args.also,
-                       fit_work_of_adhesion="work_of_adhesion" in args.also)
+                       fit_work_of_adhesion="work_of_adhesion" in args.also, loss_fraction=beta)
     payload = {"laws": [lf.as_json() for lf in res.laws], "best": res.best,
                "data": {"source": source, "points": data.describe()},
                "options": {**res.options, "finger": res.finger}}
@@ -94,8 +96,8 @@ def _sweep_axes(args) -> tuple[dict, dict]:
     skins = [s.strip() for s in (args.skin or "").split(",") if s.strip()]
     if len(skins) > 1:
         axes["skin"] = skins
-    elif skins and "work_of_adhesion" not in fixed and "work_of_adhesion" not in axes:
-        fixed["work_of_adhesion"] = skin_condition(skins[0]).work_of_adhesion
+    for s in skins:
+        skin_condition(s)           # an unknown state is refused here, with the flag's values
     for need in ("tip_radius", "spacing"):
         if need not in axes and need not in fixed:
             raise InputError(f"--{need.replace('_', '-')} is required (a value, a list or "
@@ -116,9 +118,11 @@ def run_sweep(args) -> int:
     from ..sweep import plot_sweep, sweep
 
     axes, fixed = _sweep_axes(args)
+    skins = [s.strip() for s in (args.skin or "").split(",") if s.strip()]
     ds = sweep(axes, fixed, chunk_points=args.chunk_points, progress=args.progress or None,
                scheduler=args.scheduler, samples=args.samples, seed=args.seed,
-               finger=args.finger, calibration=args.calibration)
+               finger=args.finger, calibration=args.calibration,
+               skin=skins[0] if len(skins) == 1 else "normal")
     ds.attrs.update(provenance(args.argv))
     out = Path(args.output)
     with atomic_path(out) as tmp:
@@ -236,8 +240,8 @@ def run_variability(args) -> int:
     if r is None or s is None:
         raise InputError("give --texture NAME or --tip-radius and --spacing")
     f = float(quantity(args.load, "--load", "N"))
-    w = skin_condition(args.skin).work_of_adhesion
-    band = prediction_band(r, s, f, samples=args.samples, seed=args.seed, work_of_adhesion=w,
+    skin = skin_condition(args.skin).name
+    band = prediction_band(r, s, f, samples=args.samples, seed=args.seed, skin=skin,
                            finger=args.finger, calibration=args.calibration)
     payload = {"friction_coefficient_median": band.median, "friction_coefficient_p05": band.p05,
                "friction_coefficient_p95": band.p95, "samples": args.samples,
@@ -245,7 +249,7 @@ def run_variability(args) -> int:
                "inputs": {"tip_radius": r, "spacing": s, "normal_load": f, "skin": args.skin}}
     if args.sensitivity:
         payload["sensitivity"] = sensitivity(r, s, f, base_samples=args.base_samples,
-                                             seed=args.seed, work_of_adhesion=w,
+                                             seed=args.seed, skin=skin,
                                              finger=args.finger, calibration=args.calibration)
     if args.format == "json":
         emit_json(payload, args.argv)
@@ -287,6 +291,9 @@ def _add_fit(sub) -> None:
                     help="write the calibration (the best law, or --output-law) for "
                          "--calibration in predict, sweep, variability, design and validate")
     fi.add_argument("--output-law", metavar="NAME", help="the law written by --output")
+    fi.add_argument("--loss-fraction", default="0.55", metavar="NUMBER",
+                    help="beta held fixed in the fit (or its start with --also loss_fraction); "
+                         "default 0.55 (Ch 4.2)")
     add_format(fi)
     fi.set_defaults(run=run_fit)
 

@@ -100,7 +100,7 @@ def run_predict(args) -> int:
              f"{inp['loss_fraction']:g}, finger {inp['finger']}")
     print(table(rows, title))
     if "calibration" in inp:
-        print(f"  shear strength from the default calibration: {inp['calibration']}")
+        print(f"  shear strength from the calibration: {inp['calibration']}")
     if "friction_coefficient_band" in d:
         b = d["friction_coefficient_band"]
         print(f"  population band ({b['samples']} draws, seed {b['seed']}): median "
