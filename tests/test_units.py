@@ -52,3 +52,12 @@ def test_ranges():
     for bad in ("1N", "2N:1N", "1N:2N:x", "1N:2N:1", "1N:2N:3:cubic"):
         with pytest.raises(InputError):
             parse_range(bad, "load", "N")
+
+
+def test_a_range_may_start_at_zero_only_where_zero_is_valid():
+    np.testing.assert_allclose(parse_range("0mm:2mm:5", "--depth", "m", min_inclusive=True),
+                               [0, 5e-4, 1e-3, 1.5e-3, 2e-3])
+    with pytest.raises(InputError, match="^--depth start = '0mm' is out of range"):
+        parse_range("0mm:2mm:5", "--depth", "m")
+    with pytest.raises(InputError, match="log-spaced range needs START > 0"):
+        parse_range("0mm:2mm:5:log", "--depth", "m", min_inclusive=True)

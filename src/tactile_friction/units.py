@@ -224,7 +224,7 @@ def lookup(table: dict, name: str, parameter: str):
 
 
 def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
-                log: bool | None = None) -> np.ndarray:
+                log: bool | None = None, min_inclusive: bool = False) -> np.ndarray:
     """Parse ``START:STOP[:COUNT]`` (each with its unit) into an array of SI values.
 
     Log spacing is used when ``log`` is True, or when ``log`` is None and STOP/START >= 100
@@ -242,12 +242,14 @@ def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
         COUNT when the text gives none.
     log : bool or None
         Force log (True) or linear (False) spacing; None decides from the span.
+    min_inclusive : bool
+        Whether START may be 0 (a depth, a work of adhesion); a log-spaced range never may.
     """
     parts = [p.strip() for p in text.split(":")]
     if len(parts) < 2 or len(parts) > 4:
         raise InputError(f"{name} = {text!r} is not a range: expected START:STOP[:COUNT], "
                          f"e.g. '0.01N:2N:20'")
-    start = as_si(parts[0], f"{name} start", unit)
+    start = as_si(parts[0], f"{name} start", unit, min_inclusive=min_inclusive)
     stop = as_si(parts[1], f"{name} stop", unit)
     count = default_count
     if len(parts) >= 3 and parts[2]:
@@ -266,7 +268,9 @@ def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
     if not stop > start:
         raise InputError(f"{name} = {text!r}: STOP must be larger than START")
     if log is None:
-        log = stop / start >= 100
+        log = start > 0 and stop / start >= 100
+    if log and not start > 0:
+        raise InputError(f"{name} = {text!r}: a log-spaced range needs START > 0")
     if log:
         return np.geomspace(start, stop, count)
     return np.linspace(start, stop, count)

@@ -45,7 +45,7 @@ def quantity_or_none(text: str | None, flag: str, unit: str, **limits):
     return None if text is None else as_si(text, flag, unit, **limits)
 
 
-def quantity_or_range(text: str, flag: str, unit: str):
+def quantity_or_range(text: str, flag: str, unit: str, *, min_inclusive: bool = False):
     """One quantity, or a range ``START:STOP:COUNT`` as an array.
 
     Parameters
@@ -54,10 +54,12 @@ def quantity_or_range(text: str, flag: str, unit: str):
         ``5um`` or ``1um:10mm:13``.
     flag, unit : str
         As for :func:`quantity`.
+    min_inclusive : bool
+        Whether zero is a valid value (a depth at the surface).
     """
     if ":" in text:
-        return parse_range(text, flag, unit)
-    return as_si(text, flag, unit)
+        return parse_range(text, flag, unit, min_inclusive=min_inclusive)
+    return as_si(text, flag, unit, min_inclusive=min_inclusive)
 
 
 def axis_values(text: str, flag: str, unit: str, log: bool) -> np.ndarray:

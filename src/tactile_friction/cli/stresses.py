@@ -86,7 +86,7 @@ def run_stresses(args) -> int:
     mu = float(quantity(args.friction_coefficient, "--friction-coefficient", "",
                         min_inclusive=True))
     nu = float(quantity(args.poisson, "--poisson", "", minimum=-1.0, maximum=0.5))
-    depth = None if args.depth is None else quantity_or_range(args.depth, "--depth", "m")
+    depth = None if args.depth is None else quantity_or_range(args.depth, "--depth", "m", min_inclusive=True)
     a = float(hertz_contact_radius(radius, load, modulus))
     p0 = float(hertz_max_pressure(load, a))
     best = max_stresses(a, p0, mu, nu)
