@@ -29,8 +29,8 @@ def test_every_command_returns_its_status_from_a_run_function():
     parser = build_parser()
     sub = next(a for a in parser._actions if a.dest == "command")
     for name, p in sub.choices.items():
-        if name == "skin":
-            inner = next(a for a in p._actions if a.dest == "skin_command")
+        if name in ("skin", "campaign"):
+            inner = next(a for a in p._actions if a.dest == f"{name}_command")
             runs = [q.get_default("run") for q in inner.choices.values()]
         else:
             runs = [p.get_default("run")]

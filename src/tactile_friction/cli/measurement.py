@@ -13,7 +13,8 @@ from ..units import InputError, as_si
 from ._args import add_format
 from ._output import emit_json, provenance, provenance_comment, write_file, write_json_file
 
-__all__ = ["add_parsers", "run_analyze", "run_finger_profile", "run_indentation",
+__all__ = ["add_analysis_options", "add_parsers", "add_reader_options", "analysis_options",
+           "reader_options", "run_analyze", "run_finger_profile", "run_indentation",
            "run_simulate"]
 
 STROKE_COLUMNS = ["file", "index", "direction", "start_time", "end_time", "steady_start",
@@ -23,7 +24,14 @@ STROKE_COLUMNS = ["file", "index", "direction", "start_time", "end_time", "stead
                   "stick_slip_frequency", "real_friction_coefficient"]
 
 
-def _reader_options(args):
+def reader_options(args):
+    """The :class:`ReaderOptions` of the reader flags (``analyze``, ``campaign add``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments with the flags of :func:`add_reader_options`.
+    """
     from ..measurement import ReaderOptions
 
     units = {}
@@ -40,7 +48,14 @@ def _reader_options(args):
                          allow_gaps=args.allow_gaps, allow_saturation=args.allow_saturation)
 
 
-def _analysis_options(args):
+def analysis_options(args):
+    """The :class:`AnalysisOptions` of the analysis flags (``analyze``, ``campaign add``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments with the flags of :func:`add_analysis_options`.
+    """
     from ..measurement import AnalysisOptions
 
     return AnalysisOptions(
@@ -90,7 +105,7 @@ def run_analyze(args) -> int:
         strokes_in_direction,
     )
 
-    ropts, aopts = _reader_options(args), _analysis_options(args)
+    ropts, aopts = reader_options(args), analysis_options(args)
     analyses, recordings, errors = [], [], []
     for path in tqdm(args.files, desc="tactile analyze", unit="file", file=sys.stderr,
                      disable=None if not args.progress else False):
@@ -335,6 +350,52 @@ def run_simulate(args) -> int:
     return 0
 
 
+def add_analysis_options(parser) -> None:
+    """The stroke-analysis flags of ``analyze`` and ``campaign add`` (:class:`AnalysisOptions`).
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The command's parser.
+    """
+    parser.add_argument("--towards", choices=("+x", "-x", "+y", "-y"),
+                        help="sensor axis the finger moves along towards the body, written with '=': "
+                             "--towards=-x (else the direction is 'unknown')")
+    parser.add_argument("--min-normal-load", default="0.1N", metavar="FORCE",
+                        help="samples below are excluded (default 0.1N)")
+    parser.add_argument("--steady-trim", default="0.25", metavar="FRACTION",
+                        help="fraction of each stroke left out at each end (default 0.25)")
+    parser.add_argument("--min-stroke-duration", default="0.3s", metavar="TIME")
+    parser.add_argument("--stick-slip-min-drop", default="0.03", metavar="MU",
+                        help="smallest drop of mu counted as a slip (default 0.03)")
+    parser.add_argument("--stick-slip-min-events", type=int, default=3)
+    parser.add_argument("--adhesion-force", metavar="FORCE",
+                        help="predicted adhesion force: also report mu_real (Eq 4.3)")
+
+
+def add_reader_options(parser) -> None:
+    """The recording-reader flags of ``analyze`` and ``campaign add`` (:class:`ReaderOptions`).
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The command's parser.
+    """
+    parser.add_argument("--delimiter", help="column separator (default: detected)")
+    parser.add_argument("--time-column", default="time")
+    parser.add_argument("--fx-column", default="Fx")
+    parser.add_argument("--fy-column", default="Fy")
+    parser.add_argument("--fz-column", default="Fz")
+    parser.add_argument("--position-column", help="optional position column (default: 'position' "
+                                                      "if present)")
+    parser.add_argument("--force-unit", help="unit of force columns without one in the header (mN)")
+    parser.add_argument("--time-unit", help="unit of a time column without one (ms)")
+    parser.add_argument("--position-unit", help="unit of a position column without one (mm)")
+    parser.add_argument("--allow-gaps", action="store_true", help="warn about gaps instead of failing")
+    parser.add_argument("--allow-saturation", action="store_true",
+                        help="warn about saturated samples instead of failing")
+
+
 def add_parsers(sub) -> None:
     """Add analyze, finger-profile, indentation and simulate to the ``tactile`` parser.
 
@@ -354,34 +415,10 @@ def add_parsers(sub) -> None:
     an.add_argument("--output", metavar="DIR",
                     help="write strokes.csv, analysis.json and a plot of mu(t) per file")
     an.add_argument("--format", choices=("table", "json", "csv"), default="table")
-    an.add_argument("--towards", choices=("+x", "-x", "+y", "-y"),
-                    help="sensor axis the finger moves along towards the body, written with '=': "
-                         "--towards=-x (else the direction is 'unknown')")
     an.add_argument("--direction", choices=("all", "towards", "away"), default="all",
                     help="keep only strokes of one direction (Paper E uses 'towards')")
-    an.add_argument("--min-normal-load", default="0.1N", metavar="FORCE",
-                    help="samples below are excluded (default 0.1N)")
-    an.add_argument("--steady-trim", default="0.25", metavar="FRACTION",
-                    help="fraction of each stroke left out at each end (default 0.25)")
-    an.add_argument("--min-stroke-duration", default="0.3s", metavar="TIME")
-    an.add_argument("--stick-slip-min-drop", default="0.03", metavar="MU",
-                    help="smallest drop of mu counted as a slip (default 0.03)")
-    an.add_argument("--stick-slip-min-events", type=int, default=3)
-    an.add_argument("--adhesion-force", metavar="FORCE",
-                    help="predicted adhesion force: also report mu_real (Eq 4.3)")
-    an.add_argument("--delimiter", help="column separator (default: detected)")
-    an.add_argument("--time-column", default="time")
-    an.add_argument("--fx-column", default="Fx")
-    an.add_argument("--fy-column", default="Fy")
-    an.add_argument("--fz-column", default="Fz")
-    an.add_argument("--position-column", help="optional position column (default: 'position' "
-                                              "if present)")
-    an.add_argument("--force-unit", help="unit of force columns without one in the header (mN)")
-    an.add_argument("--time-unit", help="unit of a time column without one (ms)")
-    an.add_argument("--position-unit", help="unit of a position column without one (mm)")
-    an.add_argument("--allow-gaps", action="store_true", help="warn about gaps instead of failing")
-    an.add_argument("--allow-saturation", action="store_true",
-                    help="warn about saturated samples instead of failing")
+    add_analysis_options(an)
+    add_reader_options(an)
     an.add_argument("--progress", action="store_true", help="always show the progress bar")
     an.set_defaults(run=run_analyze)
 

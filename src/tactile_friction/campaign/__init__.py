@@ -1,0 +1,1 @@
+"""Measurement campaigns: an embedded results store and the analyses of Paper E on top."""
