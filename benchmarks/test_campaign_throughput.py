@@ -3,7 +3,8 @@
 Targets (absolute, on this 2-core kind of machine, reported with a baseline of the same run):
 
 - adding 1,000 one-minute 100 Hz recordings (read, hash, analyse, features, one transaction)
-  in under 60 s on one core; the baseline is the plain analysis of the same files
+  in under 60 s on one core, through ``tactile campaign add`` with a ``--metadata`` table;
+  the baseline is the plain analysis of the same files
   (``read_recording`` + ``analyze_recording``), so the ratio is the cost of the store and the
   signal features on top of ``tactile analyze``;
 - ``tactile campaign report`` on 10^5 strokes in under 2 s; the baseline is reading the same
@@ -14,16 +15,15 @@ import contextlib
 import io
 import sqlite3
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
 
-from tactile_friction.campaign.ingest import analyse_files
 from tactile_friction.campaign.store import CampaignStore, RecordingEntry
 from tactile_friction.cli import main
 from tactile_friction.measurement import (
     AnalysisOptions,
-    ReaderOptions,
     analyze_recording,
     read_recording,
     simulate_recording,
@@ -47,27 +47,31 @@ def recordings(tmp_path_factory):
         write_recording(path, base.time, base.fx * k, base.fy * k, base.fz,
                         position=base.position, comment=f"recording {i}")
         files.append(str(path))
-    return folder, files
+    meta = folder / "conditions.csv"
+    meta.write_text("file,subject,digit,sample,load [N],repeat\n" + "".join(
+        f"{Path(f).name},S{i % 7},index,R5-L50,1,{i % 30 + 1}\n" for i, f in enumerate(files)))
+    return folder, files, meta
 
 
 def test_add_1000_one_minute_recordings(benchmark, recordings, throughput, tmp_path):
-    folder, files = recordings
+    folder, files, meta = recordings
     start = time.perf_counter()
     for f in files:
         analyze_recording(read_recording(f), AnalysisOptions(towards="-x"))
     baseline = time.perf_counter() - start
     counter = iter(range(10))
 
-    def add():
+    def add():                      # the command a lab runs: options and a sidecar table
         db = tmp_path / f"bench{next(counter)}.db"
-        entries, _ = analyse_files(files, lambda p: {"sample": "R5-L50", "texture": "R5-L50"},
-                                   ReaderOptions(), AnalysisOptions(towards="-x"),
-                                   progress=False)
-        with CampaignStore(db) as store:
-            return store.add(entries)
+        with contextlib.redirect_stdout(io.StringIO()):
+            status = main(["campaign", "add", str(db), *files, "--metadata", str(meta),
+                           "--towards=-x"])
+        return status, db
 
-    summary = benchmark.pedantic(add, rounds=1, iterations=1)
-    assert len(summary.added) == N_FILES
+    status, db = benchmark.pedantic(add, rounds=1, iterations=1)
+    assert status == 0
+    with CampaignStore(db) as store:
+        assert len(store.recordings()) == N_FILES
     seconds = benchmark.stats.stats.median
     throughput[f"campaign add of {N_FILES} one-minute 100 Hz recordings ({seconds:.1f} s; "
                "target < 60 s)"] = {

@@ -232,8 +232,10 @@ def test_newer_or_foreign_files_are_refused_untouched(tmp_path):
     other = tmp_path / "other.sqlite"
     with sqlite3.connect(other) as conn:
         conn.execute("CREATE TABLE x (a)")
+    before = other.read_bytes()
     with pytest.raises(StoreError, match="not a campaign store"):
         CampaignStore(other)
+    assert other.read_bytes() == before                 # not switched to WAL either
     with pytest.raises(StoreError, match="does not exist"):
         CampaignStore(tmp_path / "missing.db", create=False)
     with pytest.raises(StoreError, match="is a directory"):
@@ -248,10 +250,17 @@ def test_find_by_content_path_or_unique_name(tmp_path, campaign):
         assert store.find(Path(campaign.files[0]).name)["path"] == campaign.files[0]
         stranger = tmp_path / "stranger.csv"
         stranger.write_text("time [s],Fx [N],Fy [N],Fz [N]\n0,0,0,1\n")
-        with pytest.raises(StoreError, match="no recording with this content"):
+        with pytest.raises(StoreError, match="no such recording"):
             store.find(stranger)
         with pytest.raises(StoreError, match="no such recording"):
             store.find("nothing.csv")
+        # a file changed since it was added is found by its stored path, with a note
+        changed = tmp_path / "changed.csv"
+        changed.write_bytes(Path(campaign.files[2]).read_bytes())
+        store.add(_entries([changed]))
+        changed.write_bytes(changed.read_bytes() + b"# a comment added later\n")
+        row, note = store.locate(changed)
+        assert row["path"] == str(changed) and "content differs" in note
 
 
 def test_conditions_parse_to_si_and_refuse_bad_values():
@@ -263,7 +272,7 @@ def test_conditions_parse_to_si_and_refuse_bad_values():
     assert (c["hydration"], c["load"], c["repeat"], c["speed"]) == (42.0, 1.5, 3, 0.01)
     assert parse_conditions({"sample": "my-foil"})["texture"] is None
     for bad, match in [({"digit": "toe"}, "--digit"), ({"skin": "wet"}, "wet"),
-                       ({"hydration": "42"}, "no unit"), ({"orientation": "120deg"}, "orient"),
+                       ({"hydration": "42"}, "no unit"), ({"orientation": "120deg"}, "90deg"),
                        ({"load": "-1N"}, "--load"), ({"repeat": "0"}, "--repeat"),
                        ({"repeat": "2.5"}, "--repeat"), ({"day": "14/03/2026"}, "--day"),
                        ({"day": "2026-3-4"}, "--day"), ({"subject": " "}, "--subject"),
@@ -279,13 +288,21 @@ def test_metadata_sidecar_units_matching_and_conflicts(tmp_path):
     rows = read_metadata(meta)
     assert rows["day1/a.csv"]["load"] == 1.5 and rows["b.csv"]["load"] == 2.0
     assert rows["day1/a.csv"]["hydration"] == 55.0 and "orientation" not in rows["b.csv"]
-    assert match_metadata("elsewhere/b.csv", rows) == rows["b.csv"]       # by base name
-    assert match_metadata("day1/a.csv", rows)["digit"] == "ring"
-    assert match_metadata("c.csv", rows) is None
-    merged = merge_conditions("b.csv", {"subject": "S1"}, rows)
+    found = match_metadata(["elsewhere/b.csv", "day1/a.csv", "c.csv"], rows)
+    assert found["elsewhere/b.csv"] == rows["b.csv"]                     # by base name
+    assert found["day1/a.csv"]["digit"] == "ring" and found["c.csv"] is None
+    merged = merge_conditions("b.csv", {"subject": "S1"}, rows["b.csv"])
     assert merged == {"subject": "S1", "digit": "index", "load": 2.0}
     with pytest.raises(InputError, match="on the command line but"):
-        merge_conditions("b.csv", {"digit": "ring"}, rows)
+        merge_conditions("b.csv", {"digit": "ring"}, rows["b.csv"])
+    # one base-name row cannot label two recordings of different folders
+    with pytest.raises(InputError, match="matches 2 of the files given by base name"):
+        match_metadata(["c/b.csv", "d/b.csv"], rows)
+    two = tmp_path / "two.csv"
+    two.write_text("file,digit\nx/r.csv,ring\ny/r.csv,index\n")
+    with pytest.raises(InputError, match="matches 2 rows"):
+        match_metadata(["z/r.csv"], read_metadata(two))
+    assert match_metadata(["x/r.csv"], read_metadata(two))["x/r.csv"]["digit"] == "ring"
     bad = tmp_path / "bad.csv"
     bad.write_text("file,load [N]\na.csv,1\nb.csv,abc\n")
     with pytest.raises(InputError, match=r"bad.csv:3"):

@@ -10,11 +10,13 @@ import pandas as pd
 import pytest
 
 from tactile_friction.campaign import variation as V
-from tactile_friction.campaign.variation import (
-    hydration_correlation,
+from tactile_friction.campaign.plots import (
     plot_hydration,
     plot_repeat_trend,
     plot_variance_shares,
+)
+from tactile_friction.campaign.variation import (
+    hydration_correlation,
     repeat_trend_by_repeat,
     variance_components,
 )

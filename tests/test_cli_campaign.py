@@ -236,7 +236,7 @@ def test_bad_inputs_are_one_line_errors(tmp_path, sim, capsys):
     db = tmp_path / "x.db"
     cases = [
         (["campaign", "add", db, sim.files[0], "--digit", "toe"], "--digit"),
-        (["campaign", "add", db, sim.files[0], "--orientation", "30"], "no unit"),
+        (["campaign", "add", db, sim.files[0], "--orientation", "30"], "e.g. 30deg"),
         (["campaign", "add", db, sim.files[0], "--day", "yesterday"], "--day"),
         (["campaign", "add", db, tmp_path / "missing.csv"], "no such file"),
         (["campaign", "add", db, sim.files[0], "--subject", "A", "--metadata",
@@ -313,3 +313,51 @@ def test_variation_recovers_a_repeat_trend(tmp_path, capsys):
                             "variance_shares.png", "variation.json"])
     status, out, _ = run(capsys, "campaign", "variation", db)
     assert status == 0 and "repeat trend (Paper E Fig 10, exponential)" in out
+
+
+def test_outputs_never_replace_inputs_and_need_overwrite(tmp_path, sim, capsys):
+    """Review findings: export over a recording or a foreign file, a report folder holding
+    the recordings, a failed add leaving an empty store."""
+    recs = tmp_path / "recs"
+    recs.mkdir()
+    rec = recs / "r.csv"
+    rec.write_bytes(open(sim.files[0], "rb").read())
+    db = tmp_path / "o.db"
+    assert run(capsys, "campaign", "add", db, rec, "--towards=-x")[0] == 0
+    before = rec.read_bytes()
+    status, _, err = run(capsys, "campaign", "export", db, "--output", rec)
+    assert status == 2 and "is an input" in err and rec.read_bytes() == before
+    notes = tmp_path / "notes.csv"
+    notes.write_text("my notes\n")
+    status, _, err = run(capsys, "campaign", "export", db, "--output", notes)
+    assert status == 2 and "--overwrite" in err and notes.read_text() == "my notes\n"
+    assert run(capsys, "campaign", "export", db, "--output", notes, "--overwrite")[0] == 0
+    assert run(capsys, "campaign", "export", db, "--output", notes)[0] == 0   # ours now
+    status, _, err = run(capsys, "campaign", "report", db, "--by", "digit", "--output", recs,
+                         "--overwrite")
+    assert status == 2 and "holds the input" in err and rec.read_bytes() == before
+    status, _, err = run(capsys, "campaign", "report", db, "--by", "digit", "--output", "")
+    assert status == 2 and "--output is empty" in err
+    broken = tmp_path / "broken.csv"
+    broken.write_text("time [s],Fx [N]\n0,1\n")
+    fresh = tmp_path / "fresh.db"
+    assert run(capsys, "campaign", "add", fresh, broken)[0] == 2
+    assert not fresh.exists()
+
+
+def test_select_orientation_groups_and_null_reasons(tmp_path, sim, capsys):
+    db = tmp_path / "s.db"
+    for deg, f in zip(("30deg", "30.04deg", "45deg"), sim.files[:3], strict=True):
+        assert run(capsys, "campaign", "add", db, f, "--towards=-x", "--orientation", deg,
+                   "--subject", "A" if deg != "45deg" else "B")[0] == 0
+    _, out, _ = run(capsys, "campaign", "report", db, "--by", "orientation", "--format", "json")
+    groups = json.loads(out)["groups"]
+    assert [round(math.degrees(g["orientation"]), 6) for g in groups] == [30.0, 45.0]
+    assert groups[1]["sd_of_recording_means"] is None
+    assert any("sd_of_recording_means" in w for w in groups[1]["warnings"])
+    _, out, _ = run(capsys, "campaign", "report", db, "--by", "subject", "--select",
+                    "orientation=45deg", "--format", "json")
+    assert [g["subject"] for g in json.loads(out)["groups"]] == ["B"]
+    status, _, err = run(capsys, "campaign", "report", db, "--by", "subject", "--select",
+                         "colour=red")
+    assert status == 2 and "--select" in err

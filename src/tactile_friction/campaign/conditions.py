@@ -29,8 +29,8 @@ from pathlib import Path
 
 from ..units import InputError, as_si
 
-__all__ = ["CONDITION_OPTIONS", "DIGITS", "merge_conditions", "parse_conditions",
-           "read_metadata"]
+__all__ = ["CONDITION_OPTIONS", "DIGITS", "match_metadata", "merge_conditions",
+           "parse_conditions", "read_metadata"]
 
 #: Digits a recording may be made with (conventions page: ``--digit``).
 DIGITS = ("index", "middle", "ring", "little", "thumb")
@@ -65,8 +65,12 @@ def _one(name: str, value):
         return float(as_si(value, "--hydration", "AU", minimum=0.0, maximum=200.0,
                            min_inclusive=True))
     if name == "orientation":
-        return float(as_si(value, "--orientation", "rad", minimum=0.0, maximum=math.pi / 2,
-                           min_inclusive=True))
+        try:
+            return float(as_si(value, "--orientation", "rad", minimum=0.0,
+                               maximum=math.pi / 2, min_inclusive=True))
+        except InputError:
+            raise InputError(f"--orientation = {value!r}: expected an angle with its unit from "
+                             "0deg (the pad) to 90deg, e.g. 30deg") from None
     if name == "load":
         return float(as_si(value, "--load", "N", maximum=100.0))
     if name == "speed":
@@ -197,10 +201,58 @@ def _plain_number(text: str) -> bool:
     return True
 
 
-def merge_conditions(path: str, options: dict, metadata: dict[str, dict] | None) -> dict:
+def match_metadata(paths, metadata: dict[str, dict]) -> dict[str, dict | None]:
+    """The sidecar row of each of ``paths``: by the path as given, its resolved path, or its
+    base name. A base name in two rows, or one base-name row that would label two of the files
+    given, is an error (nothing is guessed). Linear in files plus rows.
+
+    Parameters
+    ----------
+    paths : sequence of str
+        The recordings as given.
+    metadata : dict
+        From :func:`read_metadata`.
+
+    Returns
+    -------
+    dict
+        Each path to its row, or None.
+    """
+    resolved: dict[Path, str] = {}
+    by_name: dict[str, list[str]] = {}
+    for key in metadata:
+        resolved.setdefault(Path(key).resolve(), key)
+        by_name.setdefault(Path(key).name, []).append(key)
+    out: dict[str, dict | None] = {}
+    by_base: dict[str, list[str]] = {}
+    for path in paths:
+        if path in metadata:
+            out[path] = metadata[path]
+            continue
+        key = resolved.get(Path(path).resolve())
+        if key is not None:
+            out[path] = metadata[key]
+            continue
+        name = Path(path).name
+        hits = by_name.get(name, [])
+        if len(hits) > 1:
+            raise InputError(f"{path}: base name {name!r} matches {len(hits)} rows of "
+                             f"--metadata ({', '.join(hits)}); give paths in its 'file' column")
+        out[path] = metadata[hits[0]] if hits else None
+        if hits:
+            by_base.setdefault(hits[0], []).append(path)
+    for key, files in by_base.items():
+        if len(files) > 1:
+            raise InputError(f"--metadata row {key!r} matches {len(files)} of the files given "
+                             f"by base name ({', '.join(files)}); give their paths in its "
+                             "'file' column")
+    return out
+
+
+def merge_conditions(path: str, options: dict, row: dict | None) -> dict:
     """The conditions of one recording: the options given for every file, and its row of the
-    sidecar table, matched by the path as given, else by its base name. A condition given both
-    ways with different values is refused (nothing is guessed).
+    sidecar table (:func:`match_metadata`). A condition given both ways with different values
+    is refused (nothing is guessed).
 
     Parameters
     ----------
@@ -208,10 +260,9 @@ def merge_conditions(path: str, options: dict, metadata: dict[str, dict] | None)
         The recording as given on the command line.
     options : dict
         Conditions in SI from the command-line options.
-    metadata : dict or None
-        From :func:`read_metadata`.
+    row : dict or None
+        Its conditions from the sidecar table.
     """
-    row = match_metadata(path, metadata) if metadata else None
     merged = dict(options)
     for name, value in (row or {}).items():
         if name in merged and merged[name] != value:
@@ -219,28 +270,3 @@ def merge_conditions(path: str, options: dict, metadata: dict[str, dict] | None)
                              f"{value!r} in --metadata; give it one way")
         merged[name] = value
     return merged
-
-
-def match_metadata(path: str, metadata: dict[str, dict]) -> dict | None:
-    """The sidecar row of ``path``: by the path as given, its resolved path, or its base name
-    (a base name shared by two rows is an error).
-
-    Parameters
-    ----------
-    path : str
-        The recording as given.
-    metadata : dict
-        From :func:`read_metadata`.
-    """
-    if path in metadata:
-        return metadata[path]
-    resolved = Path(path).resolve()
-    for key, row in metadata.items():
-        if Path(key).resolve() == resolved:
-            return row
-    name = Path(path).name
-    hits = [k for k in metadata if Path(k).name == name]
-    if len(hits) > 1:
-        raise InputError(f"{path}: base name {name!r} matches {len(hits)} rows of --metadata "
-                         f"({', '.join(hits)}); give paths in its 'file' column")
-    return metadata[hits[0]] if hits else None

@@ -100,7 +100,7 @@ def stroke_records(analysis, features) -> list[dict]:
 
 
 def analyse_files(paths: Sequence[str], conditions_of, reader_options, analysis_options,
-                  *, skip=frozenset(), progress: bool | None = None) -> tuple[list, list]:
+                  *, known=None, progress: bool | None = None) -> tuple[list, list]:
     """Read, hash and analyse recordings into store entries.
 
     Parameters
@@ -113,8 +113,9 @@ def analyse_files(paths: Sequence[str], conditions_of, reader_options, analysis_
         How to read the files (as ``tactile analyze``).
     analysis_options : AnalysisOptions
         How to split strokes (as ``tactile analyze``).
-    skip : set of str
-        SHA-256 digests already in the store: such files are hashed but not analysed.
+    known : callable, optional
+        ``known(sha256) -> str or None``: the stored path of a content already in the store;
+        such files are hashed but not analysed (each file is read once).
     progress : bool or None
         Show a progress bar (None: when standard error is a terminal).
 
@@ -122,8 +123,8 @@ def analyse_files(paths: Sequence[str], conditions_of, reader_options, analysis_
     -------
     entries : list of RecordingEntry
         The analysed recordings (files whose content is in ``skip`` are left out).
-    known : list of tuple
-        ``(path, sha256)`` of the files left out because their content is known.
+    skipped : list of tuple
+        ``(path, reason)`` of the files left out because their content is in the store.
     """
     import sys
 
@@ -132,7 +133,7 @@ def analyse_files(paths: Sequence[str], conditions_of, reader_options, analysis_
     from ..measurement import MeasurementFileError, analyze_recording, read_recording
     from ..measurement.features import stroke_features
 
-    entries, known, errors = [], [], []
+    entries, skipped, errors = [], [], []
     ropts = {k: v for k, v in asdict(reader_options).items() if k != "saturation"}
     aopts = asdict(analysis_options)
     for path in tqdm(paths, desc="tactile campaign add", unit="file", file=sys.stderr,
@@ -147,8 +148,9 @@ def analyse_files(paths: Sequence[str], conditions_of, reader_options, analysis_
             errors.append(f"{path}: no such file")
             continue
         digest = file_digest(data)
-        if digest in skip:
-            known.append((str(path), digest))
+        stored = known(digest) if known is not None else None
+        if stored is not None:
+            skipped.append((str(path), f"already in the store (same content as {stored})"))
             continue
         try:
             conditions = conditions_of(str(path))
@@ -177,7 +179,7 @@ def analyse_files(paths: Sequence[str], conditions_of, reader_options, analysis_
             warnings=tuple(an.warnings)))
     if errors:
         raise IngestError(errors, len(paths))
-    return entries, known
+    return entries, skipped
 
 
 def feature_updates(strokes: Sequence[dict], conditions: dict, sample_rate) -> list[dict]:

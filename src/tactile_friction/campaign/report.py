@@ -20,7 +20,8 @@ import numpy as np
 
 from ..units import InputError
 
-__all__ = ["FACTORS", "HYDRATION_BIN", "group_statistics", "parse_factors", "predictions"]
+__all__ = ["FACTORS", "HYDRATION_BIN", "group_statistics", "is_missing", "parse_factors",
+           "predictions", "select"]
 
 #: Factors a report can group by (``direction`` is per stroke, the others per recording).
 FACTORS = ("subject", "digit", "sample", "skin", "hydration", "orientation", "load", "repeat",
@@ -67,9 +68,9 @@ def _keyed(strokes, by):
             frame["_hydration"] = np.floor(frame["hydration"].astype(float) / HYDRATION_BIN) \
                 * HYDRATION_BIN
             keys.append("_hydration")
-        elif f == "orientation":
-            frame["_orientation"] = np.round(frame["orientation"].astype(float),
-                                             int(-math.log10(math.radians(0.1))) + 1)
+        elif f == "orientation":          # to 0.1 deg, kept in rad
+            frame["_orientation"] = np.radians(np.round(np.degrees(
+                frame["orientation"].astype(float)), 1))
             keys.append("_orientation")
         else:
             keys.append(f)
@@ -112,10 +113,24 @@ def group_statistics(strokes, by: Sequence[str], *, population: bool = False):
                                                    dropna=False).std(ddof=ddof)
     out["cv"] = out["sd"] / out["mean"]
     out = out.reset_index().rename(columns={k: f for k, f in zip(keys, by, strict=True)})
-    return out[list(by) + list(STATISTICS)]
+    out["warnings"] = _null_reasons(out, ddof)
+    return out[list(by) + list(STATISTICS) + ["warnings"]]
 
 
-def predictions(strokes, by: Sequence[str] = ()) -> list[dict]:
+def _null_reasons(out, ddof: int) -> list[list[str]]:
+    """Why a group's SD or CV is missing (JSON null needs its reason, conventions page)."""
+    reasons = []
+    for strokes, recordings in zip(out["strokes"], out["recordings"], strict=True):
+        r = []
+        if strokes <= ddof:
+            r.append(f"sd and cv: {strokes} stroke(s), too few for an SD")
+        if recordings <= ddof:
+            r.append(f"sd_of_recording_means: {recordings} recording(s), too few for an SD")
+        reasons.append(r)
+    return reasons
+
+
+def predictions(strokes, by: Sequence[str] = (), *, population: bool = False) -> list[dict]:
     """The shipped default model beside the measurement, per sample and skin state (and load
     when ``load`` is among ``by``).
 
@@ -133,6 +148,8 @@ def predictions(strokes, by: Sequence[str] = ()) -> list[dict]:
         One row per stroke, as for :func:`group_statistics`.
     by : sequence of str
         The report's factors; only ``load`` changes the grouping here.
+    population : bool
+        Population SDs (Paper E Eq 3) instead of sample SDs, as in the report.
 
     Returns
     -------
@@ -153,15 +170,16 @@ def predictions(strokes, by: Sequence[str] = ()) -> list[dict]:
     frame["skin"] = frame["skin"].astype(object).where(frame["skin"].notna(), None)
     for key, grp in frame.groupby(keys, dropna=False, sort=True):
         key = dict(zip(keys, key if isinstance(key, tuple) else (key,), strict=True))
-        row = {k: (None if _missing(v) else v) for k, v in key.items()}
+        row = {k: (None if is_missing(v) else v) for k, v in key.items()}
         texture = grp["texture"].dropna()
         rec_means = grp.groupby("recording")["friction_coefficient"].mean()
         n_rec = rec_means.size
         measured = float(grp["friction_coefficient"].mean())
+        ddof = 0 if population else 1
         if n_rec >= 2:
-            sd, basis = float(rec_means.std(ddof=1)), "recording means"
+            sd, basis = float(rec_means.std(ddof=ddof)), "recording means"
         else:
-            sd, basis = float(grp["friction_coefficient"].std(ddof=1)), "strokes"
+            sd, basis = float(grp["friction_coefficient"].std(ddof=ddof)), "strokes"
         load = float(grp["normal_load"].mean())
         hyd = grp.groupby("recording")["hydration"].first()
         hydration = float(hyd.mean()) if hyd.notna().all() else None
@@ -182,11 +200,56 @@ def predictions(strokes, by: Sequence[str] = ()) -> list[dict]:
                    adhesion_friction_coefficient=float(res.adhesion_friction_coefficient),
                    deformation_friction_coefficient=float(res.deformation_friction_coefficient),
                    residual_sd=(measured - mu) / sd if sd > 0 and np.isfinite(sd) else None,
-                   valid=bool(np.all(res.valid)), warnings=list(res.warnings),
+                   valid=bool(np.all(res.valid)), warnings=list(res.warnings)
+                   + ([] if sd > 0 and np.isfinite(sd) else
+                      ["residual_sd: no measured spread (one stroke, or all equal)"]),
                    note="" if row["skin"] else "no skin state recorded: predicted for 'normal'")
         rows.append(row)
     return rows
 
 
-def _missing(v) -> bool:
+def is_missing(v) -> bool:
+    """Whether a value is missing: None or NaN.
+
+    Parameters
+    ----------
+    v : object
+        The value.
+    """
     return v is None or (isinstance(v, float) and math.isnan(v))
+
+
+def select(strokes, text: str | None):
+    """The strokes of the recordings that match ``FACTOR=VALUE[,FACTOR=VALUE...]`` (values
+    as the report shows them: names, a repeat number, ``42AU``, ``30deg``, ``1N``).
+
+    Parameters
+    ----------
+    strokes : pandas.DataFrame
+        One row per stroke.
+    text : str or None
+        The selection (``--select``); None or empty selects every stroke.
+    """
+    if not text:
+        return strokes
+    mask = np.ones(len(strokes), dtype=bool)
+    for item in (t.strip() for t in text.split(",") if t.strip()):
+        name, sep, value = item.partition("=")
+        name, value = name.strip(), value.strip()
+        if not sep or name not in FACTORS or not value:
+            raise InputError(f"--select {item!r}: expected FACTOR=VALUE with a factor of "
+                             f"{', '.join(FACTORS)} (e.g. subject=S1,sample=R5-L50)")
+        column = strokes[name]
+        if name in ("hydration", "orientation", "load"):
+            from .conditions import parse_conditions
+
+            want = parse_conditions({name: value})[name]
+            mask &= np.isclose(column.astype(float).to_numpy(), want, rtol=1e-9, atol=1e-12)
+        elif name == "repeat":
+            from .conditions import parse_conditions
+
+            want = parse_conditions({"repeat": value})["repeat"]
+            mask &= (column.astype(float) == want).to_numpy()
+        else:
+            mask &= (column.astype(object) == value).to_numpy()
+    return strokes[mask]

@@ -202,10 +202,14 @@ class CampaignStore:
         self.conn = sqlite3.connect(self.path, timeout=BUSY_TIMEOUT, isolation_level=None)
         self.conn.row_factory = sqlite3.Row
         try:
+            self._check_version(self._version())     # reads only: a foreign file is not touched
             self.conn.execute("PRAGMA journal_mode=WAL")
             self.conn.execute("PRAGMA foreign_keys=ON")
             self.conn.execute("PRAGMA synchronous=NORMAL")
             self._migrate(SCHEMA_VERSION if upto is None else upto)
+        except StoreError:
+            self.conn.close()
+            raise
         except sqlite3.DatabaseError as exc:
             self.conn.close()
             raise StoreError(f"{str(self.path)!r} is not a usable campaign store ({exc}); it "
@@ -229,14 +233,19 @@ class CampaignStore:
         """The store's schema version."""
         return self._version()
 
+    def _check_version(self, version: int) -> None:
+        if version > SCHEMA_VERSION:
+            raise StoreError(f"{str(self.path)!r} has schema version {version}, newer than "
+                             f"this package's {SCHEMA_VERSION} (tactile {__version__}): "
+                             "upgrade tactile-friction; the store was left untouched")
+
     def _migrate(self, target: int) -> None:
+        if self._version() >= target:
+            return
         self.conn.execute("BEGIN IMMEDIATE")
         try:
-            version = self._version()
-            if version > SCHEMA_VERSION:
-                raise StoreError(f"{str(self.path)!r} has schema version {version}, newer than "
-                                 f"this package's {SCHEMA_VERSION} (tactile {__version__}): "
-                                 "upgrade tactile-friction; the store was left untouched")
+            version = self._version()            # again, inside the lock
+            self._check_version(version)
             for step in range(version, target):
                 for statement in MIGRATIONS[step].split(";"):
                     if statement.strip():
@@ -347,8 +356,7 @@ class CampaignStore:
         return summary
 
     def find(self, path=None, *, sha256: str | None = None) -> sqlite3.Row:
-        """The stored recording of a file: by the content of ``path`` when it exists, else by
-        its path as stored or its base name (which must then be unique).
+        """The stored recording of a file (see :meth:`locate`).
 
         Parameters
         ----------
@@ -357,28 +365,55 @@ class CampaignStore:
         sha256 : str, optional
             Its content hash instead.
         """
+        return self.locate(path, sha256=sha256)[0]
+
+    def locate(self, path=None, *, sha256: str | None = None) -> tuple[sqlite3.Row, str | None]:
+        """The stored recording of a file: by the content of ``path`` when it exists, else by
+        its path as stored or its base name (which must then be unique). A file whose content
+        changed since it was added is found by its stored path, with a note saying so.
+
+        Parameters
+        ----------
+        path : str or os.PathLike, optional
+            The recording file, or its stored path or base name.
+        sha256 : str, optional
+            Its content hash instead.
+
+        Returns
+        -------
+        row : sqlite3.Row
+            The recording.
+        note : str or None
+            Why it was found other than by its content.
+        """
+        note = None
         if sha256 is None and path is not None and Path(path).is_file():
             from .ingest import file_digest
 
-            sha256 = file_digest(Path(path).read_bytes())
-        if sha256 is not None:
+            digest = file_digest(Path(path).read_bytes())
+            row = self.conn.execute("SELECT * FROM recordings WHERE sha256=?",
+                                    (digest,)).fetchone()
+            if row is not None:
+                return row, None
+            note = (f"{path}: its content differs from what was added; the recording stored "
+                    "under this path was changed")
+        elif sha256 is not None:
             row = self.conn.execute("SELECT * FROM recordings WHERE sha256=?",
                                     (sha256,)).fetchone()
-            if row is None and path is not None and Path(path).is_file():
-                raise StoreError(f"{path}: no recording with this content is in the campaign "
-                                 "store (add it with tactile campaign add)")
-            if row is not None:
-                return row
+            if row is None:
+                raise StoreError(f"no recording with content {sha256[:12]}... in the store")
+            return row, None
         rows = self.conn.execute("SELECT * FROM recordings WHERE path=? OR name=?",
                                  (str(path), Path(str(path)).name)).fetchall()
         exact = [r for r in rows if r["path"] == str(path)]
         rows = exact or rows
         if not rows:
-            raise StoreError(f"{path}: no such recording in the campaign store")
+            raise StoreError(f"{path}: no such recording in the campaign store (add it with "
+                             "tactile campaign add)")
         if len(rows) > 1:
             raise StoreError(f"{path}: {len(rows)} recordings have this name ("
                              + ", ".join(r["path"] for r in rows) + "); give the path as stored")
-        return rows[0]
+        return rows[0], note
 
     def set_conditions(self, recording_id: int, conditions: dict,
                        strokes: Sequence[dict] | None = None) -> None:

@@ -20,7 +20,6 @@ module stays cheap.
 
 from __future__ import annotations
 
-import io
 import math
 import warnings
 from collections.abc import Sequence
@@ -36,8 +35,8 @@ if TYPE_CHECKING:
 
 __all__ = [
     "CATEGORICAL_FACTORS", "HydrationCorrelation", "HydrationStats", "RepeatTrendFit",
-    "VarianceDecomposition", "hydration_correlation", "plot_hydration", "plot_repeat_trend",
-    "plot_variance_shares", "repeat_trend_by_repeat", "variance_components",
+    "VarianceDecomposition", "check_frame", "hydration_correlation", "recording_means",
+    "repeat_trend_by_repeat", "variance_components",
 ]
 
 #: Categorical factors analysed by default, in this order (Paper E Sec 3.1-3.5, 3.7).
@@ -79,7 +78,17 @@ def _json_value(v):
     return str(v)
 
 
-def _check_frame(strokes, *, name: str) -> pd.DataFrame:
+def check_frame(strokes, *, name: str) -> pd.DataFrame:
+    """``strokes`` if it is a non-empty frame with ``recording`` and ``friction_coefficient``
+    columns, else an ``InputError`` naming ``name``.
+
+    Parameters
+    ----------
+    strokes : pandas.DataFrame
+        One row per stroke.
+    name : str
+        The caller, for the message.
+    """
     import pandas as pd
 
     if not isinstance(strokes, pd.DataFrame):
@@ -98,9 +107,17 @@ def _finite_mu(strokes: pd.DataFrame) -> np.ndarray:
     return pd.to_numeric(strokes["friction_coefficient"], errors="coerce").to_numpy(float)
 
 
-def _recording_means(strokes: pd.DataFrame, by_repeat: bool = False) -> pd.DataFrame:
+def recording_means(strokes: pd.DataFrame, by_repeat: bool = False) -> pd.DataFrame:
     """One row per recording (per recording and repeat with ``by_repeat``): mu mean, strokes,
-    hydration mean [AU], first skin state and repeat. Strokes with NaN mu are left out."""
+    hydration mean [AU], first skin state and repeat. Strokes with NaN mu are left out.
+
+    Parameters
+    ----------
+    strokes : pandas.DataFrame
+        One row per stroke.
+    by_repeat : bool
+        Group by recording and repeat.
+    """
     import pandas as pd
 
     mu = _finite_mu(strokes)
@@ -122,12 +139,6 @@ def _recording_means(strokes: pd.DataFrame, by_repeat: bool = False) -> pd.DataF
     out = g.agg(mu=("mu", "mean"), strokes=("mu", "size"), hydration=("hydration", "mean"),
                 skin=("skin", "first"), **({} if by_repeat else {"repeat": ("repeat", "first")}))
     return out.reset_index()
-
-
-def _png(fig) -> bytes:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
-    return buf.getvalue()
 
 
 # -- variance components -------------------------------------------------------------------------
@@ -479,7 +490,7 @@ def variance_components(strokes: pd.DataFrame, factors: Sequence[str] | None = N
     """
     import pandas as pd
 
-    frame = _check_frame(strokes, name="variance_components")
+    frame = check_frame(strokes, name="variance_components")
     if response not in ("log", "linear"):
         raise InputError(f"variance_components: response must be 'log' or 'linear' (got {response!r})")
     if method not in ("reml", "statsmodels"):
@@ -762,7 +773,7 @@ def repeat_trend_by_repeat(strokes: pd.DataFrame, *, tolerance: float = 0.05,
 
     from ..measurement.stats import repeat_trend
 
-    frame = _check_frame(strokes, name="repeat_trend_by_repeat")
+    frame = check_frame(strokes, name="repeat_trend_by_repeat")
     if not 0 < settle_fraction < 1:
         raise InputError(f"repeat_trend_by_repeat: settle_fraction must be in (0, 1) (got {settle_fraction})")
     units = {"plateau": "mu [-]", "amplitude": "mu [-]", "initial": "mu [-]",
@@ -770,7 +781,7 @@ def repeat_trend_by_repeat(strokes: pd.DataFrame, *, tolerance: float = 0.05,
              "levels_off_at": "repeat number", "repeat_means": "mu [-]"}
     nan = math.nan
     if "repeat" in frame.columns:
-        tab = _recording_means(frame, by_repeat=True)
+        tab = recording_means(frame, by_repeat=True)
     else:
         tab = pd.DataFrame({"repeat": [], "mu": [], "strokes": []})
     per = tab.groupby("repeat")["mu"].agg(["mean", "size"]) if len(tab) else None
@@ -916,8 +927,8 @@ def hydration_correlation(strokes: pd.DataFrame) -> HydrationCorrelation:
     -------
     HydrationCorrelation
     """
-    frame = _check_frame(strokes, name="hydration_correlation")
-    tab = _recording_means(frame)
+    frame = check_frame(strokes, name="hydration_correlation")
+    tab = recording_means(frame)
     notes = []
     if "hydration" not in frame.columns:
         notes.append("the strokes have no hydration column")
@@ -935,152 +946,3 @@ def hydration_correlation(strokes: pd.DataFrame) -> HydrationCorrelation:
              "hydration_min": "AU", "hydration_max": "AU", "hydration_mean": "AU",
              "mu_mean": "mu [-]", "pearson_r": "[-]", "spearman_rho": "[-]"}
     return HydrationCorrelation(overall, by_skin, int(len(tab)), n_without, tuple(notes), units)
-
-
-# -- plots -----------------------------------------------------------------------------------------
-
-def plot_variance_shares(decomposition: VarianceDecomposition) -> bytes:
-    """PNG of the share of each variance component with its standard error (Paper E Sec 3.7).
-
-    Parameters
-    ----------
-    decomposition : VarianceDecomposition
-        The result of :func:`variance_components`.
-
-    Returns
-    -------
-    bytes
-        The PNG image.
-    """
-    from matplotlib.figure import Figure
-
-    d = decomposition
-    names = list(d.components)
-    share = np.array([d.shares[k] for k in names], float)
-    err = np.array([d.share_standard_errors[k] for k in names], float)
-    x = np.arange(len(names))
-    shown = np.nan_to_num(share)
-    lower = np.minimum(np.nan_to_num(err), shown)          # bars do not go below 0
-    fig = Figure(figsize=(max(5.0, 1.1 * len(names) + 2), 4.2))
-    ax = fig.subplots()
-    colors = ["C0"] * (len(names) - 2) + ["C1", "C2"]
-    ax.bar(x, 100 * shown, color=colors, alpha=0.8)
-    ax.errorbar(x, 100 * shown, yerr=100 * np.vstack([lower, np.nan_to_num(err)]), fmt="none",
-                ecolor="k", capsize=4, lw=1)
-    for xi, k in zip(x, names, strict=True):
-        sd = d.standard_deviations[k]
-        txt = "n/a" if not np.isfinite(d.shares[k]) else f"SD {sd:.3g}"
-        ax.annotate(txt, (xi, 0), xytext=(0, 3), textcoords="offset points", ha="center",
-                    fontsize=7, rotation=90, va="bottom")
-    ticks = [f"{k}\n({d.levels[k]} levels)" if k in d.levels else k for k in names]
-    ax.set_xticks(x, ticks, fontsize=8)
-    ax.set_ylabel("share of the variance [%]")
-    ax.set_ylim(0, max(5.0, float(np.nanmax(100 * (shown + np.nan_to_num(err)))) * 1.1))
-    what = "ln mu" if d.response == "log" else "mu"
-    ax.set_title(f"Sources of variation of {what} (Paper E 3.7): total SD "
-                 f"{math.sqrt(max(d.total_variance, 0.0)):.3g}; {d.n_units} units, {d.n_strokes} strokes",
-                 fontsize=9)
-    return _png(fig)
-
-
-def plot_repeat_trend(strokes: pd.DataFrame, fit: RepeatTrendFit) -> bytes:
-    """PNG of the recordings' mean mu against the repeat with the fitted approach to a plateau
-    (Paper E Sec 3.6, Fig 10).
-
-    Parameters
-    ----------
-    strokes : pandas.DataFrame
-        The strokes the fit was made on (``recording``, ``friction_coefficient``, ``repeat``).
-    fit : RepeatTrendFit
-        The result of :func:`repeat_trend_by_repeat`.
-
-    Returns
-    -------
-    bytes
-        The PNG image.
-    """
-    import pandas as pd
-    from matplotlib.figure import Figure
-
-    frame = _check_frame(strokes, name="plot_repeat_trend")
-    tab = (_recording_means(frame, by_repeat=True) if "repeat" in frame.columns
-           else pd.DataFrame({"repeat": [], "mu": []}))
-    fig = Figure(figsize=(7, 4.5))
-    ax = fig.subplots()
-    ax.plot(tab["repeat"], tab["mu"], "o", color="0.6", ms=3, alpha=0.6, label="recording mean")
-    if len(tab):
-        g = tab.groupby("repeat")["mu"]
-        mean, sd, n = g.mean(), g.std(), g.size()
-        se = (sd / np.sqrt(n)).fillna(0.0)
-        ax.errorbar(mean.index, mean, yerr=se, fmt="s", color="C0", ms=4, capsize=2,
-                    label="mean per repeat (+- SE)")
-    if fit.model != "none" and len(tab):
-        k = np.linspace(float(tab["repeat"].min()), float(tab["repeat"].max()), 300)
-        if fit.model == "exponential":
-            curve = fit.plateau + fit.amplitude * np.exp(-(k - 1) / fit.decay_repeats)
-            lab = (f"mu = {fit.plateau:.3f} + {fit.amplitude:.3f} exp(-(k-1)/{fit.decay_repeats:.1f})")
-        else:
-            coef = np.polyfit(tab["repeat"].to_numpy(float), tab["mu"].to_numpy(float), 1)
-            curve = np.polyval(coef, k)
-            lab = f"linear: {fit.slope:.3g} per repeat"
-        ax.plot(k, curve, "-", color="C3", lw=1.5, label=lab)
-        if np.isfinite(fit.plateau) and fit.model == "exponential":
-            se = fit.plateau_se if np.isfinite(fit.plateau_se) else 0.0
-            ax.axhspan(fit.plateau - se, fit.plateau + se, color="C3", alpha=0.12, lw=0)
-            ax.axhline(fit.plateau, color="C3", ls=":", lw=1, label="plateau (+- SE)")
-        if fit.levels_off and fit.levels_off_at is not None:
-            ax.axvline(fit.levels_off_at, color="k", ls="--", lw=0.8,
-                       label=f"levels off at k = {fit.levels_off_at:.1f}")
-    ax.set_xlabel("repeat k [-]")
-    ax.set_ylabel("coefficient of friction [-]")
-    ax.set_title("mu against the number of repeats (Paper E 3.6, Fig 10)"
-                 + (f": {fit.reason}" if fit.reason else ""), fontsize=9)
-    ax.legend(fontsize=7, loc="upper right")
-    return _png(fig)
-
-
-def plot_hydration(strokes: pd.DataFrame, correlation: HydrationCorrelation) -> bytes:
-    """PNG of the recordings' mean mu against the hydration reading, coloured by skin state,
-    with the least-squares lines (Paper E Sec 3.1, 3.7).
-
-    Parameters
-    ----------
-    strokes : pandas.DataFrame
-        The strokes the correlation was computed on.
-    correlation : HydrationCorrelation
-        The result of :func:`hydration_correlation`.
-
-    Returns
-    -------
-    bytes
-        The PNG image.
-    """
-    from matplotlib.figure import Figure
-
-    frame = _check_frame(strokes, name="plot_hydration")
-    tab = _recording_means(frame)
-    tab = tab[np.isfinite(tab["hydration"].to_numpy(float))]
-    fig = Figure(figsize=(7, 4.5))
-    ax = fig.subplots()
-    skins = tab["skin"].fillna("(no skin state)")
-    for i, s in enumerate(sorted(skins.unique())):
-        sel = (skins == s).to_numpy(bool)
-        color = f"C{i % 10}"
-        ax.plot(tab["hydration"][sel], tab["mu"][sel], "o", ms=4, color=color, alpha=0.7,
-                label=str(s))
-        st = correlation.by_skin.get(s)
-        if st is not None and st.reason is None:
-            hh = np.array([st.hydration_min, st.hydration_max])
-            ax.plot(hh, st.intercept + st.slope * hh, "--", color=color, lw=1,
-                    label=f"{s}: r = {st.pearson_r:.2f} (p = {st.pearson_p:.2g})")
-    o = correlation.overall
-    if o.reason is None:
-        hh = np.array([o.hydration_min, o.hydration_max])
-        ax.plot(hh, o.intercept + o.slope * hh, "-", color="k", lw=1.2,
-                label=f"all: slope {o.slope:.3g} +- {o.slope_se:.2g} /AU, r = {o.pearson_r:.2f}")
-    ax.set_xlabel("hydration [AU]")
-    ax.set_ylabel("coefficient of friction [-]")
-    ax.set_title("mu against the hydration reading (Paper E 3.1, 3.7)"
-                 + (f": {o.reason}" if o.reason else ""), fontsize=9)
-    ax.legend(fontsize=7, loc="best")
-    return _png(fig)

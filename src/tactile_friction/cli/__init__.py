@@ -18,7 +18,7 @@ from collections.abc import Sequence
 
 from .. import __version__
 from ..units import InputError
-from . import campaign, design, measurement, model, stresses, surface, validate
+from . import campaign, design, measurement, model, serve, stresses, surface, validate
 from ._output import use_agg_backend
 
 __all__ = ["build_parser", "main"]
@@ -51,6 +51,7 @@ def build_parser() -> argparse.ArgumentParser:
     stresses.add_parsers(sub)
     surface.add_parsers(sub)
     campaign.add_parsers(sub)
+    serve.add_parsers(sub)
     return parser
 
 

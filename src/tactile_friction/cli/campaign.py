@@ -14,6 +14,7 @@ import math
 import sys
 from pathlib import Path
 
+from ..campaign.report import is_missing
 from ..units import InputError
 from ._output import emit_json, provenance, provenance_comment
 
@@ -58,35 +59,37 @@ def run_campaign_add(args) -> int:
     args : argparse.Namespace
         The parsed arguments, with ``argv`` (the command line after ``tactile``).
     """
-    from ..campaign.conditions import merge_conditions, read_metadata
-    from ..campaign.ingest import analyse_files, file_digest
+    from ..campaign.conditions import match_metadata, merge_conditions, read_metadata
+    from ..campaign.ingest import analyse_files
     from .measurement import analysis_options, reader_options
 
     ropts, aopts = reader_options(args), analysis_options(args)
     options = _condition_args(args)
-    metadata = read_metadata(args.metadata) if args.metadata else None
+    metadata, rows = None, {}
+    if args.metadata:
+        if not Path(args.metadata).is_file():
+            raise InputError(f"--metadata {args.metadata!r}: no such file")
+        metadata = read_metadata(args.metadata)
+        rows = match_metadata(args.files, metadata)
     db = Path(args.store)
     for f in args.files:
         if Path(f).exists() and db.exists() and Path(f).resolve() == db.resolve():
             raise InputError(f"{f}: is the campaign store itself, not a recording")
-    with _store(db, create=True) as store:
-        digests = {}
-        for f in args.files:
-            p = Path(f)
-            if p.is_file():
-                digests[f] = file_digest(p.read_bytes())
-        known = store.known_hashes(digests.values())
+    existing = _store(db) if db.exists() else None       # not created before it is needed
+    try:
+        known = existing.known_hashes if existing is not None else None
         entries, skipped = analyse_files(
-            args.files, lambda path: merge_conditions(path, options, metadata), ropts, aopts,
-            skip=set(known), progress=True if args.progress else None)
+            args.files, lambda path: merge_conditions(path, options, rows.get(path)), ropts,
+            aopts, known=(lambda d: known([d]).get(d)) if known else None,
+            progress=True if args.progress else None)
+        store = existing or _store(db, create=True)
+        existing = store
         summary = store.add(entries, command=provenance(args.argv)["command"])
-    summary.skipped[:0] = [(path, f"already in the store (same content as {known[digest]})")
-                           for path, digest in skipped]
-    unmatched = []
-    if metadata:
-        from ..campaign.conditions import match_metadata
-
-        unmatched = [f for f in args.files if match_metadata(f, metadata) is None]
+    finally:
+        if existing is not None:
+            existing.close()
+    summary.skipped[:0] = skipped
+    unmatched = [f for f in args.files if metadata is not None and rows.get(f) is None]
     if args.format == "json":
         emit_json({"store": str(db), "added": [{"path": p, "recording": i}
                                                for p, i in summary.added],
@@ -117,7 +120,9 @@ def run_campaign_set(args) -> int:
         raise InputError("campaign set: give at least one condition to change (--sample, "
                          "--skin, --load ...)")
     with _store(args.store) as store:
-        rows = [store.find(f) for f in args.files]
+        located = [store.locate(f) for f in args.files]
+        rows = [r for r, _ in located]
+        notes = [n for _, n in located if n]
         for row in rows:
             current = dict(store.conn.execute(
                 "SELECT * FROM conditions WHERE recording_id=?", (row["id"],)).fetchone())
@@ -131,10 +136,12 @@ def run_campaign_set(args) -> int:
                                  strokes)
     if args.format == "json":
         emit_json({"store": str(args.store), "changed": [r["path"] for r in rows],
-                   "conditions": conditions}, args.argv)
+                   "conditions": conditions, "warnings": notes}, args.argv)
     else:
         print(f"{args.store}: conditions of {len(rows)} recording(s) changed: "
               + ", ".join(f"{k} = {_show(k, v)}" for k, v in conditions.items()))
+        for n in notes:
+            print(f"  note: {n}")
     return 0
 
 
@@ -201,12 +208,8 @@ def _csv(records, columns) -> str:
     w = csv.DictWriter(buf, fieldnames=columns, lineterminator="\n", extrasaction="ignore")
     w.writeheader()
     for r in records:
-        w.writerow({k: ("" if _missing(r.get(k)) else r.get(k)) for k in columns})
+        w.writerow({k: ("" if is_missing(r.get(k)) else r.get(k)) for k in columns})
     return buf.getvalue()
-
-
-def _missing(v) -> bool:
-    return v is None or (isinstance(v, float) and math.isnan(v))
 
 
 def _records(frame) -> list[dict]:
@@ -230,14 +233,21 @@ def run_campaign_report(args) -> int:
     args : argparse.Namespace
         The parsed arguments, with ``argv``.
     """
-    from ..campaign.report import HYDRATION_BIN, group_statistics, parse_factors, predictions
+    from ..campaign.report import (
+        HYDRATION_BIN,
+        group_statistics,
+        parse_factors,
+        predictions,
+        select,
+    )
 
     by = parse_factors(args.by)
+    _check_output(args)
     with _store(args.store) as store:
-        frame = store.strokes_frame()
+        frame = select(store.strokes_frame(), args.select)
     groups = _records(group_statistics(frame, by, population=args.population_sd))
-    preds = predictions(frame, by) if args.predict else None
-    payload = {"store": str(args.store), "by": by,
+    preds = predictions(frame, by, population=args.population_sd) if args.predict else None
+    payload = {"store": str(args.store), "by": by, "select": args.select,
                "sd": "population (n, Paper E Eq 3)" if args.population_sd else "sample (n - 1)",
                "hydration_bin": HYDRATION_BIN if "hydration" in by else None,
                "groups": groups}
@@ -259,7 +269,7 @@ def run_campaign_report(args) -> int:
     rows = [[*(_show(k, g[k]) for k in by), str(g["recordings"]), str(g["strokes"]),
              _show("mu", g["mean"]), _show("mu", g["sd"]),
              _show("mu", g["sd_of_recording_means"]),
-             "-" if _missing(g["cv"]) else f"{100 * g['cv']:.1f}%",
+             "-" if is_missing(g["cv"]) else f"{100 * g['cv']:.1f}%",
              f"{100 * g['stick_slip_share']:.0f}%"] for g in groups]
     print(f"{args.store}: mu by {', '.join(by)} ({payload['sd']} SDs)")
     print(_aligned(head, rows))
@@ -276,7 +286,7 @@ def run_campaign_report(args) -> int:
                  "-" if p["residual_sd"] is None else f"{p['residual_sd']:+.2f}",
                  "-" if p["valid"] is None else ("yes" if p["valid"] else "no")]
                 for p in preds]
-        print(_aligned(ph, prow))
+        print(_aligned(ph, prow) if prow else "  (no recording has a sample condition)")
         for p in preds:
             for note in ([p["note"]] if p["note"] else []) + p["warnings"]:
                 print(f"  - {p['sample']} / {p['skin'] or 'normal'}: {note}")
@@ -293,8 +303,8 @@ def _write_report_dir(args, payload, by, frame, groups, preds) -> None:
     from ._output import write_json_file
 
     prov = provenance(args.argv)
-    with atomic_directory(args.output, overwrite=args.overwrite, inputs=[args.store],
-                          provenance=prov) as out:
+    with atomic_directory(args.output, overwrite=args.overwrite,
+                          inputs=_inputs(args, frame), provenance=prov) as out:
         cols = [*by, "recordings", "strokes", "mean", "sd", "sd_of_recording_means", "cv",
                 "stick_slip_share"]
         (out / "groups.csv").write_text(provenance_comment(args.argv) + _csv(groups, cols),
@@ -323,27 +333,33 @@ def run_campaign_variation(args) -> int:
     args : argparse.Namespace
         The parsed arguments, with ``argv``.
     """
-    from ..campaign.report import parse_factors
+    from ..campaign.report import parse_factors, select
     from ..campaign.variation import hydration_correlation, repeat_trend_by_repeat, variance_components
 
+    _check_output(args)
     with _store(args.store) as store:
-        frame = store.strokes_frame()
+        frame = select(store.strokes_frame(), args.select)
     if frame.empty:
-        raise InputError(f"{args.store}: the store has no strokes yet")
+        raise InputError(f"{args.store}: no strokes" + (f" match --select {args.select}"
+                                                       if args.select else " in the store yet"))
     factors = parse_factors(args.factors) if args.factors else None
-    dec = variance_components(frame, factors)
+    try:
+        dec = variance_components(frame, factors)
+    except InputError as exc:
+        raise InputError(f"--factors: {exc}") from None
     trend = _or_reason(lambda: repeat_trend_by_repeat(frame))
     hyd = _or_reason(lambda: hydration_correlation(frame))
-    payload = {"store": str(args.store), "variance_components": dec.to_json(),
+    payload = {"store": str(args.store), "select": args.select,
+               "variance_components": dec.to_json(),
                "repeat_trend": trend.to_json() if hasattr(trend, "to_json") else trend,
                "hydration_correlation": hyd.to_json() if hasattr(hyd, "to_json") else hyd}
     if args.output:
-        from ..campaign.variation import plot_hydration, plot_repeat_trend, plot_variance_shares
+        from ..campaign.plots import plot_hydration, plot_repeat_trend, plot_variance_shares
         from ..fileio import atomic_directory
         from ._output import write_json_file
 
-        with atomic_directory(args.output, overwrite=args.overwrite, inputs=[args.store],
-                              provenance=provenance(args.argv)) as out:
+        with atomic_directory(args.output, overwrite=args.overwrite,
+                              inputs=_inputs(args, frame), provenance=provenance(args.argv)) as out:
             (out / "variance_shares.png").write_bytes(plot_variance_shares(dec))
             if hasattr(trend, "to_json"):
                 (out / "repeat_trend.png").write_bytes(plot_repeat_trend(frame, trend))
@@ -357,6 +373,16 @@ def run_campaign_variation(args) -> int:
     if args.output:
         print(f"written: {args.output}/ (variation.json and plots)")
     return 0
+
+
+def _check_output(args) -> None:
+    if args.output is not None and not str(args.output).strip():
+        raise InputError("--output is empty: give a folder name")
+
+
+def _inputs(args, frame) -> list:
+    """What an output folder must not hold: the store and the recordings it was made from."""
+    return [args.store, *sorted(set(frame["path"]))] if "path" in frame else [args.store]
 
 
 def _or_reason(fn):
@@ -427,18 +453,25 @@ def run_campaign_export(args) -> int:
     suffix = out.suffix.lower()
     if suffix not in (".parquet", ".csv"):
         raise InputError(f"--output {args.output!r}: give a .parquet or .csv file")
-    if out.exists() and out.resolve() == Path(args.store).resolve():
-        raise InputError(f"--output {args.output!r} is the campaign store itself")
     with _store(args.store) as store:
         frame = store.strokes_frame()
-    frame["slip_times"] = frame["slip_times"].astype(object)
+        stored = {Path(r["path"]).resolve() for r in store.recordings()}
+    if out.exists():
+        target = out.resolve()
+        if target == Path(args.store).resolve() or target in stored:
+            raise InputError(f"--output {args.output!r} is an input (the store or one of its "
+                             "recordings): an output never replaces an input")
+        if out.is_dir():
+            raise InputError(f"--output {args.output!r} is a folder: give a file name")
+        if not args.overwrite and not _written_by_tactile(out):
+            raise InputError(f"--output {args.output!r} exists and was not written by "
+                             "tactile: give --overwrite to replace it")
     prov = provenance(args.argv)
     with atomic_path(out) as tmp:
         if suffix == ".parquet":
-            import pyarrow as pa
             import pyarrow.parquet as pq
 
-            table = pa.Table.from_pandas(frame, preserve_index=False)
+            table = _arrow_table(frame)
             meta = {**(table.schema.metadata or {}),
                     b"tactile_version": prov["version"].encode(),
                     b"tactile_command": prov["command"].encode()}
@@ -456,9 +489,62 @@ def run_campaign_export(args) -> int:
     return 0
 
 
+def _written_by_tactile(path: Path) -> bool:
+    """Whether an existing export was written by tactile (its provenance)."""
+    try:
+        if path.suffix.lower() == ".parquet":
+            import pyarrow.parquet as pq
+
+            return b"tactile_command" in (pq.read_schema(path).metadata or {})
+        with open(path, encoding="utf-8", errors="replace") as fh:
+            return fh.readline().startswith("# tactile-friction")
+    except Exception:  # noqa: BLE001 - unreadable: not ours
+        return False
+
+
+#: Arrow types of the exported columns (the schema does not depend on which values are
+#: missing); other columns are written as pyarrow infers them.
+_ARROW_TYPES = {"recording": "int64", "stroke_index": "int64", "stick_slip_events": "int64",
+                "repeat": "int64", "stick_slip": "bool", "fundamental_above_nyquist": "bool",
+                "hydration_measured": "bool"}
+_TEXT = ("path", "direction", "speed_source", "slip_times", "subject", "digit", "sample",
+         "texture", "skin", "day")
+
+
+def _arrow_table(frame):
+    """The strokes as an Arrow table with a fixed schema (floats as float64, counts as int64,
+    flags as bool, names as string; missing values null)."""
+    import pandas as pd
+    import pyarrow as pa
+
+    columns, fields = [], []
+    for name in frame.columns:
+        col = frame[name]
+        if name in _TEXT:
+            typ = pa.string()
+            values = [None if is_missing(v) else str(v) for v in col.astype(object)]
+        elif name in _ARROW_TYPES:
+            typ = pa.int64() if _ARROW_TYPES[name] == "int64" else pa.bool_()
+            values = [None if pd.isna(v) else (int(v) if typ == pa.int64() else bool(v))
+                      for v in col.astype(object)]
+        else:
+            typ = pa.float64()
+            values = col.astype(float).to_numpy()
+        columns.append(pa.array(values, type=typ, from_pandas=True))
+        fields.append(pa.field(name, typ))
+    return pa.Table.from_arrays(columns, schema=pa.schema(fields))
+
+
 def _add_conditions(parser) -> None:
     for name, (metavar, text) in _CONDITION_HELP.items():
-        parser.add_argument(f"--{name}", metavar=metavar, help=text)
+        flags = [f"--{name}"] + (["--normal-load"] if name == "load" else [])
+        parser.add_argument(*flags, dest=name, metavar=metavar, help=text)
+
+
+def _add_select(parser) -> None:
+    parser.add_argument("--select", metavar="FACTOR=VALUE[,...]",
+                        help="only the recordings with these conditions, e.g. "
+                             "subject=S1,sample=R5-L50 or load=1N")
 
 
 def add_parsers(sub) -> None:
@@ -541,6 +627,7 @@ def add_parsers(sub) -> None:
     rp.add_argument("--by", required=True, metavar="FACTOR[,FACTOR...]",
                     help="subject, digit, sample, skin, hydration, orientation, load, repeat, "
                          "day, direction")
+    _add_select(rp)
     rp.add_argument("--population-sd", action="store_true",
                     help="population SDs (divide by n, Paper E Eq 3) instead of sample SDs")
     rp.add_argument("--predict", action="store_true",
@@ -565,6 +652,7 @@ def add_parsers(sub) -> None:
     va.add_argument("--factors", metavar="FACTOR[,FACTOR...]",
                     help="factors of the decomposition (default: every recorded categorical "
                          "factor with two or more levels)")
+    _add_select(va)
     va.add_argument("--output", metavar="DIR", help="write variation.json and the plots")
     va.add_argument("--overwrite", action="store_true",
                     help="replace an --output folder tactile did not write")
@@ -577,5 +665,7 @@ def add_parsers(sub) -> None:
                               "parquet\n  tactile campaign export lab.db --output strokes.csv")
     ex.add_argument("store", metavar="DB")
     ex.add_argument("--output", required=True, metavar="FILE.parquet|FILE.csv")
+    ex.add_argument("--overwrite", action="store_true",
+                    help="replace an existing file tactile did not write")
     add_format(ex)
     ex.set_defaults(run=run_campaign_export)

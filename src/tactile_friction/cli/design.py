@@ -106,6 +106,16 @@ def _sweep_axes(args, surface: bool = False) -> tuple[dict, dict]:
         axes["skin"] = skins
     for s in skins:
         skin_condition(s)           # an unknown state is refused here, with the flag's values
+    if getattr(args, "texture", None):
+        from ..bodies import texture_preset
+
+        if surface:
+            raise InputError("--texture is a regular texture; a --topography or --sandpaper "
+                             "surface has its own summits")
+        tex = texture_preset(args.texture)
+        for name in ("tip_radius", "spacing"):
+            if name not in axes and name not in fixed:
+                fixed[name] = float(getattr(tex, name))
     if surface:
         for given in ("tip_radius", "spacing"):
             if given in axes or given in fixed:
@@ -117,6 +127,80 @@ def _sweep_axes(args, surface: bool = False) -> tuple[dict, dict]:
                              "START:STOP:COUNT), or give --topography FILE / --sandpaper GRADE")
     fixed.setdefault("normal_load", 1.0)
     return axes, fixed
+
+
+#: Largest grid ``tactile sweep`` prints (JSON arrays, a table) without ``--output``.
+INLINE_POINTS = 100_000
+
+
+def sweep_points(args) -> int:
+    """The number of grid points of a parsed ``tactile sweep`` (before evaluating it).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed ``tactile sweep`` arguments.
+    """
+    import math
+
+    surface = bool(getattr(args, "topography", None) or getattr(args, "sandpaper", None))
+    axes, _ = _sweep_axes(args, surface=surface)
+    return math.prod(len(v) for v in axes.values()) if axes else 1
+
+
+def _sweep_inline(args, axes: dict, fixed: dict, options: dict) -> int:
+    """``tactile sweep`` without ``--output``: the grid in memory, printed as JSON arrays
+    (``axes``, ``fields``) or as a table for one swept axis; ``--csv`` and ``--plot`` as with a
+    file."""
+    import math
+
+    from ..sweep import plot_sweep, sweep
+
+    points = math.prod(len(v) for v in axes.values()) if axes else 1
+    if points > INLINE_POINTS:
+        raise InputError(f"the grid has {points} points, more than the {INLINE_POINTS} printed "
+                         "without a file: give --output FILE.nc")
+    ds = sweep(axes, fixed, **options)
+    dims = [d for d in ds.sizes if ds.sizes[d] > 1]
+    written = []
+    if args.csv:
+        write_file(args.csv, provenance_comment(args.argv)
+                   + ds.to_dataframe().reset_index().to_csv(index=False))
+        written.append(str(args.csv))
+    if args.plot and len(dims) >= 2:
+        x, y = (args.plot_axes.split(",") if args.plot_axes else (dims[1], dims[0]))
+        write_file(args.plot, plot_sweep(ds, x.strip(), y.strip()))
+        written.append(str(args.plot))
+    elif args.plot:
+        print("tactile: note: a heatmap needs two swept axes; no plot written", file=sys.stderr)
+    valid = ds["valid"].values.astype(bool)
+    mu = ds["friction_coefficient"].values
+    payload = {"points": int(ds["valid"].size), "valid_points": int(valid.sum()),
+               "dimensions": {k: int(v) for k, v in ds.sizes.items()},
+               "axes": {k: ds[k].values.tolist() for k in ds.dims},
+               "fields": {k: ds[k].values for k in ds.data_vars},
+               "units": {k: ds[k].attrs.get("units", "") for k in ds.variables},
+               "fixed": fixed, "written": written,
+               "calibration": ds.attrs.get("calibration")}
+    if args.format == "json":
+        emit_json(payload, args.argv)
+        return 0
+    print(f"tactile sweep: {payload['points']} points ({payload['valid_points']} valid) over "
+          + ", ".join(f"{d} ({n})" for d, n in payload["dimensions"].items()))
+    if len(dims) == 1:
+        d = dims[0]
+        unit = _AXIS_UNITS.get(d, "")
+        print(f"  {d:>18}  {'mu':>6}  {'mu_adh':>6}  {'mu_def':>6}  valid")
+        adh = ds["adhesion_friction_coefficient"].values.ravel()
+        dfm = ds["deformation_friction_coefficient"].values.ravel()
+        for v, m, a, f, ok in zip(ds[d].values, mu.ravel(), adh, dfm, valid.ravel(),
+                                  strict=True):
+            shown = format_quantity(v, unit) if unit not in ("", "1") else str(v)
+            print(f"  {shown:>18}  {m:6.3f}  {a:6.3f}  {f:6.3f}  {'yes' if ok else 'no'}")
+    elif valid.any():
+        print(f"  mu over the valid points: {np.nanmin(mu[valid]):.3f} to "
+              f"{np.nanmax(mu[valid]):.3f} (--format json for the grid, --plot for a heatmap)")
+    return 0
 
 
 def run_sweep(args) -> int:
@@ -131,23 +215,25 @@ def run_sweep(args) -> int:
     from ..sweep import plot_sweep, write_sweep
     from .surface import summits_from_args
 
-    out = Path(args.output)
-    if out.suffix.lower() == ".zarr":
-        raise InputError(f"--output {out}: zarr stores are not written; give a netCDF4 file "
-                         "(FILE.nc)")
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers = {args.workers}: expected an integer >= 1 (default: the "
                          "cores available)")
     surface = summits_from_args(args)
     axes, fixed = _sweep_axes(args, surface=surface is not None)
     skins = [s.strip() for s in (args.skin or "").split(",") if s.strip()]
+    options = dict(chunk_points=args.chunk_points, progress=args.progress or None,
+                   scheduler=args.scheduler, workers=args.workers, samples=args.samples,
+                   seed=args.seed, finger=args.finger, calibration=args.calibration,
+                   skin=skins[0] if len(skins) == 1 else "normal", surface=surface)
+    if args.output is None:
+        return _sweep_inline(args, axes, fixed, options)
+    out = Path(args.output)
+    if out.suffix.lower() == ".zarr":
+        raise InputError(f"--output {out}: zarr stores are not written; give a netCDF4 file "
+                         "(FILE.nc)")
     with atomic_path(out) as tmp:
         summary = write_sweep(tmp, axes, fixed, encoding=args.encoding,
-                              attrs=provenance(args.argv), chunk_points=args.chunk_points,
-                              progress=args.progress or None, scheduler=args.scheduler,
-                              workers=args.workers, samples=args.samples, seed=args.seed,
-                              finger=args.finger, calibration=args.calibration,
-                              skin=skins[0] if len(skins) == 1 else "normal", surface=surface)
+                              attrs=provenance(args.argv), **options)
     written = [str(out)]
     sizes = summary["dimensions"]
     dims = [d for d in sizes if sizes[d] > 1]
@@ -342,14 +428,19 @@ def _add_sweep(sub) -> None:
     for name in _AXIS_UNITS:
         flags = ["--" + name.replace("_", "-")] + (["--load"] if name == "normal_load" else [])
         sw.add_argument(*flags, dest=name, metavar="RANGE|LIST|VALUE")
+    sw.add_argument("--texture", metavar="PRESET",
+                    help="a texture preset (R5-L20 ...) for the tip radius and spacing not "
+                         "given or swept")
     from .surface import add_surface_source
 
     add_surface_source(sw)
     sw.add_argument("--skin", help="one state, or a list as a dimension: cleaned,normal,damp,"
                                    "hydrated (each with its reading, beta and W12)")
     sw.add_argument("--log", action="store_true", help="log-space every range")
-    sw.add_argument("--output", default="sweep.nc", metavar="FILE.nc",
-                    help="netCDF4/HDF5 file (h5netcdf; chunked, shuffled and deflated)")
+    sw.add_argument("--output", default=None, metavar="FILE.nc",
+                    help="netCDF4/HDF5 file (h5netcdf; chunked, shuffled and deflated); without "
+                         "it the grid (at most 100000 points) is printed: a table for one "
+                         "axis, JSON arrays with --format json")
     sw.add_argument("--csv", metavar="FILE.csv", help="also write the grid as a CSV table")
     sw.add_argument("--plot", metavar="FILE.png", help="heatmaps over the first two swept axes")
     sw.add_argument("--plot-axes", metavar="X,Y", help="the two axes of the heatmap")
