@@ -37,7 +37,8 @@ def test_analyze_json_csv_and_outputs(tmp_path):
                                if not line.startswith("#")))
     assert len(rows) == 12
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
-        "analysis.json", "rec0.png", "rec1.png", "rec2.png", "strokes.csv"]
+        "analysis.json", "rec0.png", "rec1.png", "rec2.png", "strokes.csv",
+        "tactile-manifest.json"]
     assert (tmp_path / "out" / "rec0.png").read_bytes()[:4] == b"\x89PNG"
     text = run("analyze", files[0], "--towards=-x")
     assert text.returncode == 0 and "stick-slip" in text.stdout and "Eq 3" in text.stdout

@@ -788,7 +788,8 @@ def parity_plot(result: FitResult) -> bytes:
     ax.set_title(f"tactile fit: best law '{result.best}' (leave-one-out)")
     ax.legend(fontsize=7)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
+    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight",
+                metadata={"Software": "tactile-friction"})
     return buf.getvalue()
 
 

@@ -27,7 +27,10 @@ def _temporary_beside(path: Path) -> str:
     if not path.parent.is_dir():
         raise FileNotFoundError(errno.ENOENT, "the folder of this output does not exist",
                                 str(path))
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError as exc:              # name the user's path, not the temporary one
+        raise type(exc)(exc.errno, exc.strerror or str(exc), str(path)) from None
     os.close(fd)
     return tmp
 
@@ -94,6 +97,18 @@ def _inside(child: Path, parent: Path) -> bool:
     return True
 
 
+def _legacy_output(path: Path) -> bool:
+    """A folder of outputs from a tactile version before manifests: its ``validation.json``
+    or ``analysis.json`` records a tactile command."""
+    for name in ("validation.json", "analysis.json", "report.json", "variation.json"):
+        f = path / name
+        if f.is_file():
+            with open(f, "rb") as fh:
+                if b'"command": "tactile ' in fh.read(1 << 20):
+                    return True
+    return False
+
+
 def _remove_stale(path: Path) -> None:
     """Remove leftovers ``.NAME.*.tmp`` of killed runs (older than :data:`STALE_AFTER`)."""
     now = time.time()
@@ -138,7 +153,7 @@ def atomic_directory(path, *, overwrite: bool = False, inputs: Iterable = (),
         if not path.is_dir():
             raise FileExistsError(errno.EEXIST, "exists and is not a directory (give a folder "
                                   "name for --output)", str(path))
-        ours = (path / MANIFEST).is_file() or not any(path.iterdir())
+        ours = (path / MANIFEST).is_file() or not any(path.iterdir()) or _legacy_output(path)
         if not ours and not overwrite:
             raise InputError(f"--output {str(path)!r} exists and was not written by tactile "
                              f"(no {MANIFEST}): give --overwrite to replace it, or another "

@@ -376,6 +376,9 @@ def _plan(axes, fixed, *, chunk_points, samples, seed, finger, shear_law, calibr
     task = _Task(axes, fixed, shape, law, fp, samples, seed, defaults, surface)
     units = dict(_UNITS if surface is None else _surface_fields()[1])
     fields = list(_FIELDS if surface is None else _surface_fields()[0])
+    # a result field that is a swept input (shear_strength, with a constant law) is the
+    # coordinate itself: not written twice
+    fields = [f for f in fields if f not in axes]
     names = fields + ["validity_flags"] + (list(_BAND) if samples else []) + ["valid"]
     if surface is None:
         title, model = ("tactile-friction sweep of the fingerpad on a regular texture",
@@ -635,5 +638,6 @@ def plot_sweep(ds, x: str, y: str, *, select: dict | None = None) -> bytes:
     import io
 
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
+    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight",
+                metadata={"Software": "tactile-friction"})
     return buf.getvalue()

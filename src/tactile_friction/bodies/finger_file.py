@@ -71,6 +71,11 @@ def read_finger_file(path) -> Fingerpad:
         the thesis index finger).
     """
     p = Path(path)
+    if p.exists() and not p.is_file():
+        raise InputError(f"finger = {str(p)!r} is not a finger file (not a regular file)")
+    if p.is_file() and p.stat().st_size > 1_000_000:
+        raise InputError(f"finger = {str(p)!r} is not a finger file (over 1 MB; a finger file "
+                         "is a few lines of TOML)")
     try:
         data = tomllib.loads(p.read_text(encoding="utf-8"))
     except FileNotFoundError:

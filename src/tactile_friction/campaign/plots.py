@@ -33,7 +33,8 @@ def png_bytes(fig) -> bytes:
         The figure.
     """
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
+    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight",
+                metadata={"Software": "tactile-friction"})
     return buf.getvalue()
 
 

@@ -16,12 +16,21 @@ import os
 import sys
 from collections.abc import Sequence
 
+import numpy as np
+
 from .. import __version__
 from ..units import InputError
 from . import campaign, design, measurement, model, serve, stresses, surface, validate
-from ._output import use_agg_backend
+from ._args import TactileParser
+from ._output import (
+    captured_streams,
+    output_policy,
+    reset_output_policy,
+    stderr,
+    use_agg_backend,
+)
 
-__all__ = ["build_parser", "main"]
+__all__ = ["build_parser", "captured_streams", "main"]
 
 #: OSError numbers that mean the path the user gave cannot be used as given (exit 2); every
 #: other OSError is the environment failing (exit 3).
@@ -30,7 +39,7 @@ _BAD_PATH = {errno.ENOENT, errno.EISDIR, errno.ENOTDIR, errno.ENAMETOOLONG, errn
 
 def build_parser() -> argparse.ArgumentParser:
     """The ``tactile`` parser with every subcommand."""
-    parser = argparse.ArgumentParser(
+    parser = TactileParser(
         prog="tactile",
         description="Predict and explain the friction a finger feels on a surface "
                     "(mechanistic model after van Kuilenburg's thesis). Quantities take "
@@ -52,11 +61,26 @@ def build_parser() -> argparse.ArgumentParser:
     surface.add_parsers(sub)
     campaign.add_parsers(sub)
     serve.add_parsers(sub)
+    _add_overwrite(sub)
     return parser
 
 
+def _add_overwrite(sub) -> None:
+    """``--overwrite`` on every command that writes files (conventions page, Files)."""
+    for p in sub.choices.values():
+        inner = [a for a in p._actions if isinstance(a, argparse._SubParsersAction)]
+        if inner:
+            _add_overwrite(inner[0])
+            continue
+        dests = {a.dest for a in p._actions}
+        if dests & {"output", "plot", "csv"} and "overwrite" not in dests:
+            p.add_argument("--overwrite", action="store_true",
+                           help="replace existing output files that tactile did not write "
+                                "(an input is never replaced)")
+
+
 def _error(message: str, status: int) -> int:
-    print(f"tactile: error: {message}", file=sys.stderr)
+    print(f"tactile: error: {message}", file=stderr())
     return status
 
 
@@ -77,18 +101,23 @@ def main(argv: Sequence[str] | None = None) -> int:
         The arguments after ``tactile`` (``sys.argv[1:]`` by default).
     """
     argv = list(sys.argv[1:] if argv is None else argv)
-    args = build_parser().parse_args(argv)
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as exc:           # --help, --version, or a refused argument (one line)
+        return exc.code if isinstance(exc.code, int) else 2
     if not getattr(args, "run", None):
         getattr(args, "help_parser", build_parser()).print_help(sys.stderr)
         return 2
     args.argv = argv
     use_agg_backend()
+    policy = output_policy(args)
     try:
-        return int(args.run(args))
+        with np.errstate(all="ignore"):     # non-finite results are flagged, not warned about
+            return int(args.run(args))
     except InputError as exc:
         return _error(str(exc), 2)
     except KeyboardInterrupt:
-        print("tactile: interrupted", file=sys.stderr)
+        print("tactile: interrupted", file=stderr())
         return 130
     except BrokenPipeError:
         # the reader went away (| head): say nothing, and keep Python from failing on exit
@@ -102,3 +131,5 @@ def main(argv: Sequence[str] | None = None) -> int:
     except Exception as exc:  # noqa: BLE001 - the one place unexpected errors are reported
         return _error(f"unexpected {type(exc).__name__}: {exc} (this is a bug; please report "
                       "it with the command that caused it)", 70)
+    finally:
+        reset_output_policy(policy)

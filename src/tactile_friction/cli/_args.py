@@ -2,15 +2,62 @@
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
+import re
 
 import numpy as np
 
 from ..friction import SHEAR_LAWS
 from ..units import InputError, as_si, parse_range
 
-__all__ = ["add_calibration", "add_finger", "add_format", "add_law_parameters", "axis_values",
-           "law_parameters", "quantity", "quantity_or_none", "quantity_or_range"]
+__all__ = ["TactileParser", "add_calibration", "add_finger", "add_format", "add_law_parameters",
+           "axis_values", "integer", "law_parameters", "quantity", "quantity_or_none",
+           "quantity_or_range"]
+
+
+class TactileParser(argparse.ArgumentParser):
+    """An argument parser whose refusals are one line (conventions page: one line and exit
+    status 2), naming the command and pointing to its ``--help``."""
+
+    def error(self, message):
+        """Print ``message`` as one line and exit with status 2.
+
+        Parameters
+        ----------
+        message : str
+            What argparse found wrong.
+        """
+        from ._output import stderr
+
+        stderr().write(f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+        self.exit(2)
+
+
+def integer(flag: str, minimum: int, maximum: int):
+    """An argparse type: an integer from ``minimum`` to ``maximum``, else a message naming
+    ``flag``, the text and the range (``--seed=-1``, ``--samples 1e12``).
+
+    Parameters
+    ----------
+    flag : str
+        The option, for the message.
+    minimum, maximum : int
+        The valid range (inclusive).
+    """
+    def parse(text: str) -> int:
+        t = str(text).strip()
+        if not re.fullmatch(r"[+]?\d+", t):
+            raise argparse.ArgumentTypeError(f"{flag} = {text!r} is not a whole number "
+                                             f"(expected {minimum} to {maximum})")
+        v = int(t)
+        if not minimum <= v <= maximum:
+            raise argparse.ArgumentTypeError(f"{flag} = {v} is out of range: expected "
+                                             f"{minimum} to {maximum}")
+        return v
+
+    parse.__name__ = "integer"
+    return parse
 
 
 def quantity(text: str, flag: str, unit: str, **limits):
@@ -74,9 +121,10 @@ def axis_values(text: str, flag: str, unit: str, log: bool) -> np.ndarray:
     log : bool
         Log-space a range.
     """
+    zero_ok = unit in ("", "N/m", "AU")         # W12 = 0 (cleaned skin), a reading of 0 AU
     if ":" in text:
-        return parse_range(text, flag, unit, log=True if log else None)
-    vals = [as_si(v.strip(), flag, unit, min_inclusive=unit in ("", "N/m", "AU"))
+        return parse_range(text, flag, unit, log=True if log else None, min_inclusive=zero_ok)
+    vals = [as_si(v.strip(), flag, unit, min_inclusive=zero_ok)
             for v in text.split(",") if v.strip()]
     if not vals:
         raise InputError(f"{flag} = {text!r} has no values")

@@ -8,20 +8,168 @@ place; plots are drawn with matplotlib's non-interactive Agg backend.
 
 from __future__ import annotations
 
+import contextvars
+import errno
 import json
 import math
 import shlex
 import sys
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from .. import __version__
-from ..fileio import write_atomic
+from ..fileio import MANIFEST, write_atomic
+from ..units import InputError
 
-__all__ = ["emit_json", "format_quantity", "jsonable", "provenance", "provenance_comment",
-           "table", "use_agg_backend", "write_file", "write_json_file"]
+__all__ = ["OutputPolicy", "captured_streams", "check_output", "current_policy", "emit_json",
+           "format_quantity", "jsonable", "number", "output_policy", "provenance",
+           "provenance_comment", "reset_output_policy", "stderr", "stdout", "table",
+           "use_agg_backend", "write_file", "write_json_file", "written_by_tactile"]
+
+
+#: Argument names that are outputs of a command (never taken as its inputs).
+OUTPUT_DESTS = frozenset({"output", "plot", "csv"})
+
+
+@dataclass(frozen=True)
+class OutputPolicy:
+    """The output rules of the running command (conventions page, Files): the inputs an
+    output may not replace, and whether ``--overwrite`` was given."""
+
+    inputs: tuple[Path, ...] = ()
+    overwrite: bool = False
+
+
+_POLICY: contextvars.ContextVar[OutputPolicy | None] = contextvars.ContextVar(
+    "tactile_output_policy", default=None)
+_NO_POLICY = OutputPolicy()
+
+
+def output_policy(args) -> contextvars.Token:
+    """Set the output rules for a parsed command: every argument that names an existing file
+    (other than the outputs themselves) is an input. Returns the token to reset them.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+    """
+    inputs = []
+    for key, value in vars(args).items():
+        if key in OUTPUT_DESTS or key in ("argv", "run", "help_parser"):
+            continue
+        for v in value if isinstance(value, (list, tuple)) else [value]:
+            if isinstance(v, str) and v and len(v) < 4096:
+                try:
+                    p = Path(v)
+                    if p.is_file():
+                        inputs.append(p.resolve())
+                except (OSError, ValueError):
+                    pass
+    return _POLICY.set(OutputPolicy(tuple(inputs), bool(getattr(args, "overwrite", False))))
+
+
+def written_by_tactile(path) -> bool:
+    """Whether an existing file records tactile as its maker (the provenance every output
+    carries: a ``# tactile-friction`` CSV header, ``"command": "tactile ..."`` in JSON, the
+    netCDF and TOML attributes, the PNG ``Software`` text), or is a folder of tactile outputs.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The existing file or folder.
+    """
+    p = Path(path)
+    if p.is_dir():
+        return (p / MANIFEST).is_file()
+    try:
+        with open(p, "rb") as fh:
+            head = fh.read(1 << 16)
+    except OSError:
+        return False
+    return (b"tactile-friction" in head or b'"command": "tactile ' in head
+            or b"command = \"tactile " in head or b"tactile sweep" in head)
+
+
+def check_output(path, *, inputs: Sequence = ()) -> Path:
+    """Refuse an output path that is an input of the command, a folder where a file is meant,
+    or an existing file tactile did not write (without ``--overwrite``).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The output file.
+    inputs : sequence of path
+        More inputs than the command's arguments (e.g. the recordings of a store).
+    """
+    p = Path(path)
+    policy = _POLICY.get() or _NO_POLICY
+    target = p.resolve()
+    if any(target == Path(i).resolve() for i in (*policy.inputs, *inputs)):
+        raise InputError(f"{path}: is an input of this command; an output never replaces an "
+                         "input (choose another name)")
+    if p.is_dir():
+        raise IsADirectoryError(errno.EISDIR, "is a folder: give a file name", str(path))
+    if p.exists() and not policy.overwrite and not written_by_tactile(p):
+        raise InputError(f"{path} exists and was not written by tactile: give --overwrite to "
+                         "replace it, or another name")
+    return p
+
+
+def reset_output_policy(token: contextvars.Token) -> None:
+    """Restore the output rules from before :func:`output_policy`.
+
+    Parameters
+    ----------
+    token : contextvars.Token
+        What :func:`output_policy` returned.
+    """
+    _POLICY.reset(token)
+
+
+def current_policy() -> OutputPolicy:
+    """The output rules of the running command."""
+    return _POLICY.get() or _NO_POLICY
+
+
+_STDOUT: contextvars.ContextVar = contextvars.ContextVar("tactile_stdout", default=None)
+_STDERR: contextvars.ContextVar = contextvars.ContextVar("tactile_stderr", default=None)
+
+
+def stdout():
+    """Where a command prints its result: ``sys.stdout``, or the stream of
+    :func:`captured_streams` (the web API runs commands in threads of one process, where
+    redirecting ``sys.stdout`` would mix their outputs)."""
+    return _STDOUT.get() or sys.stdout
+
+
+def stderr():
+    """Where a command prints its errors and notes (see :func:`stdout`)."""
+    return _STDERR.get() or sys.stderr
+
+
+class captured_streams:  # noqa: N801 - used as a context manager, like contextlib's
+    """Send this thread's command output to ``out`` and ``err`` (context manager).
+
+    Parameters
+    ----------
+    out, err : io.TextIOBase
+        The streams.
+    """
+
+    def __init__(self, out, err):
+        self.out, self.err = out, err
+
+    def __enter__(self):
+        self.tokens = (_STDOUT.set(self.out), _STDERR.set(self.err))
+        return self
+
+    def __exit__(self, *exc):
+        _STDOUT.reset(self.tokens[0])
+        _STDERR.reset(self.tokens[1])
 
 
 def provenance(argv: Sequence[str]) -> dict[str, str]:
@@ -89,7 +237,7 @@ def emit_json(payload: dict, argv: Sequence[str]) -> None:
     argv : sequence of str
         The command-line arguments after ``tactile``.
     """
-    sys.stdout.write(_json_text(payload, argv))
+    stdout().write(_json_text(payload, argv))
 
 
 def write_json_file(path, payload: dict, argv: Sequence[str]) -> Path:
@@ -104,6 +252,7 @@ def write_json_file(path, payload: dict, argv: Sequence[str]) -> Path:
     argv : sequence of str
         The command-line arguments after ``tactile``.
     """
+    check_output(path)
     return write_atomic(path, _json_text(payload, argv))
 
 
@@ -117,6 +266,7 @@ def write_file(path, data: str | bytes) -> Path:
     data : str or bytes
         The content.
     """
+    check_output(path)
     return write_atomic(path, data)
 
 
@@ -137,9 +287,11 @@ def format_quantity(value, unit: str = "") -> str:
     unit : str
         Its SI unit (``m``, ``m^2``, ``N``, ``Pa``, ``N/m``; others are printed as given).
     """
+    if value is None:
+        return "n/a"
     v = float(value)
     if not np.isfinite(v):
-        return "nan"
+        return "n/a"
     scales = _SCALES.get(unit)
     if not scales:
         return f"{v:.4g}" + (f" {unit}" if unit and unit != "1" else "")
@@ -148,6 +300,23 @@ def format_quantity(value, unit: str = "") -> str:
             return f"{v / scale:.4g} {name}"
     scale, name = scales[-1]
     return f"{v / scale:.4g} {name}"
+
+
+def number(value, spec: str = ".4g") -> str:
+    """``value`` formatted with ``spec``, or ``n/a`` when it is missing or not finite (a
+    table never fails on a result the validity flags mark).
+
+    Parameters
+    ----------
+    value : float or None
+        The value.
+    spec : str
+        A format specification (``.3f``).
+    """
+    if value is None:
+        return "n/a"
+    v = float(value)
+    return format(v, spec) if math.isfinite(v) else "n/a"
 
 
 def table(rows: list[tuple[str, str]], title: str = "") -> str:

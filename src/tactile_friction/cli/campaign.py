@@ -16,7 +16,7 @@ from pathlib import Path
 
 from ..campaign.report import is_missing
 from ..units import InputError
-from ._output import emit_json, provenance, provenance_comment
+from ._output import check_output, emit_json, provenance, provenance_comment
 
 __all__ = ["add_parsers", "run_campaign_add", "run_campaign_export", "run_campaign_list",
            "run_campaign_report", "run_campaign_set", "run_campaign_variation"]
@@ -456,16 +456,10 @@ def run_campaign_export(args) -> int:
     with _store(args.store) as store:
         frame = store.strokes_frame()
         stored = {Path(r["path"]).resolve() for r in store.recordings()}
-    if out.exists():
-        target = out.resolve()
-        if target == Path(args.store).resolve() or target in stored:
-            raise InputError(f"--output {args.output!r} is an input (the store or one of its "
-                             "recordings): an output never replaces an input")
-        if out.is_dir():
-            raise InputError(f"--output {args.output!r} is a folder: give a file name")
-        if not args.overwrite and not _written_by_tactile(out):
-            raise InputError(f"--output {args.output!r} exists and was not written by "
-                             "tactile: give --overwrite to replace it")
+    if out.exists() and out.resolve() in stored | {Path(args.store).resolve()}:
+        raise InputError(f"--output {args.output!r} is an input (the store or one of its "
+                         "recordings): an output never replaces an input")
+    check_output(out)
     prov = provenance(args.argv)
     with atomic_path(out) as tmp:
         if suffix == ".parquet":
@@ -487,19 +481,6 @@ def run_campaign_export(args) -> int:
         print(f"written: {out} ({len(frame)} strokes, {frame['recording'].nunique()} "
               "recordings)")
     return 0
-
-
-def _written_by_tactile(path: Path) -> bool:
-    """Whether an existing export was written by tactile (its provenance)."""
-    try:
-        if path.suffix.lower() == ".parquet":
-            import pyarrow.parquet as pq
-
-            return b"tactile_command" in (pq.read_schema(path).metadata or {})
-        with open(path, encoding="utf-8", errors="replace") as fh:
-            return fh.readline().startswith("# tactile-friction")
-    except Exception:  # noqa: BLE001 - unreadable: not ours
-        return False
 
 
 #: Arrow types of the exported columns (the schema does not depend on which values are

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -16,9 +15,18 @@ from ._args import (
     add_skin_state,
     axis_values,
     hydration_of,
+    integer,
     quantity,
 )
-from ._output import emit_json, format_quantity, provenance, provenance_comment, write_file
+from ._output import (
+    check_output,
+    emit_json,
+    format_quantity,
+    provenance,
+    provenance_comment,
+    stderr,
+    write_file,
+)
 
 __all__ = ["add_parsers", "run_design", "run_fit", "run_sweep", "run_variability"]
 
@@ -62,6 +70,7 @@ def run_fit(args) -> int:
         payload["plot"] = str(args.plot)
     if args.output:
         cal = calibration_from_fit(res, law=args.output_law, source=source)
+        check_output(args.output)
         write_calibration_file(args.output, cal, provenance=provenance(args.argv))
         payload["output"] = {"path": str(args.output), **cal.as_json()}
     if args.format == "json":
@@ -172,7 +181,7 @@ def _sweep_inline(args, axes: dict, fixed: dict, options: dict) -> int:
         write_file(args.plot, plot_sweep(ds, x.strip(), y.strip()))
         written.append(str(args.plot))
     elif args.plot:
-        print("tactile: note: a heatmap needs two swept axes; no plot written", file=sys.stderr)
+        print("tactile: note: a heatmap needs two swept axes; no plot written", file=stderr())
     valid = ds["valid"].values.astype(bool)
     mu = ds["friction_coefficient"].values
     payload = {"points": int(ds["valid"].size), "valid_points": int(valid.sum()),
@@ -231,6 +240,7 @@ def run_sweep(args) -> int:
     if out.suffix.lower() == ".zarr":
         raise InputError(f"--output {out}: zarr stores are not written; give a netCDF4 file "
                          "(FILE.nc)")
+    check_output(out)
     with atomic_path(out) as tmp:
         summary = write_sweep(tmp, axes, fixed, encoding=args.encoding,
                               attrs=provenance(args.argv), **options)
@@ -250,7 +260,7 @@ def run_sweep(args) -> int:
                 write_file(args.plot, plot_sweep(ds, x.strip(), y.strip()))
                 written.append(str(args.plot))
     if args.plot and len(dims) < 2:
-        print("tactile: note: a heatmap needs two swept axes; no plot written", file=sys.stderr)
+        print("tactile: note: a heatmap needs two swept axes; no plot written", file=stderr())
     points, valid = summary["points"], summary["valid_points"]
     payload = {"output": str(out), "points": points, "valid_points": valid,
                "dimensions": sizes, "written": written,
@@ -444,9 +454,9 @@ def _add_sweep(sub) -> None:
     sw.add_argument("--csv", metavar="FILE.csv", help="also write the grid as a CSV table")
     sw.add_argument("--plot", metavar="FILE.png", help="heatmaps over the first two swept axes")
     sw.add_argument("--plot-axes", metavar="X,Y", help="the two axes of the heatmap")
-    sw.add_argument("--chunk-points", type=int, default=200_000,
+    sw.add_argument("--chunk-points", type=integer("--chunk-points", 1, 10**8), default=200_000,
                     help="grid points evaluated at once (bounds the memory; default 200000)")
-    sw.add_argument("--workers", type=int, default=None, metavar="N",
+    sw.add_argument("--workers", type=integer("--workers", 1, 256), default=None, metavar="N",
                     help="blocks evaluated at once, on threads (processes with --scheduler "
                          "processes); default: the cores available. The results do not depend "
                          "on it")
@@ -455,9 +465,9 @@ def _add_sweep(sub) -> None:
     sw.add_argument("--encoding", choices=("float64", "float32"), default="float64",
                     help="floating-point type of the result fields in the file (float32 "
                          "halves it; the model runs in float64 either way)")
-    sw.add_argument("--samples", type=int, default=0,
+    sw.add_argument("--samples", type=integer("--samples", 0, 10_000), default=0,
                     help="Monte Carlo draws per point for a 5-95%% band of mu (default 0)")
-    sw.add_argument("--seed", type=int, default=None)
+    sw.add_argument("--seed", type=integer("--seed", 0, 2**32 - 1), default=None)
     add_finger(sw)
     add_calibration(sw)
     sw.add_argument("--progress", action="store_true")
@@ -479,10 +489,10 @@ def _add_design(sub) -> None:
     de.add_argument("--tip-radius", default="1um:20um", metavar="MIN:MAX")
     de.add_argument("--spacing", default="10um:300um", metavar="MIN:MAX")
     de.add_argument("--asperity-height", default="10um:30um", metavar="MIN:MAX")
-    de.add_argument("--grid", type=int, default=60)
-    de.add_argument("--samples", type=int, default=200)
-    de.add_argument("--seed", type=int, default=0)
-    de.add_argument("--top", type=int, default=10)
+    de.add_argument("--grid", type=integer("--grid", 2, 1000), default=60)
+    de.add_argument("--samples", type=integer("--samples", 1, 100_000), default=200)
+    de.add_argument("--seed", type=integer("--seed", 0, 2**32 - 1), default=0)
+    de.add_argument("--top", type=integer("--top", 1, 1000), default=10)
     add_finger(de)
     add_calibration(de)
     add_format(de)
@@ -501,10 +511,10 @@ def _add_variability(sub) -> None:
     add_skin_state(va)
     va.add_argument("--countersurface", metavar="MATERIAL",
                     help="countersurface preset (default: the texture's material, else rigid)")
-    va.add_argument("--samples", type=int, default=2000)
-    va.add_argument("--seed", type=int, default=0)
+    va.add_argument("--samples", type=integer("--samples", 1, 10**6), default=2000)
+    va.add_argument("--seed", type=integer("--seed", 0, 2**32 - 1), default=0)
     va.add_argument("--sensitivity", action="store_true")
-    va.add_argument("--base-samples", type=int, default=256)
+    va.add_argument("--base-samples", type=integer("--base-samples", 1, 100_000), default=256)
     add_finger(va)
     add_calibration(va)
     add_format(va)

@@ -10,8 +10,16 @@ from pathlib import Path
 import numpy as np
 
 from ..units import InputError, as_si
-from ._args import add_format
-from ._output import emit_json, provenance, provenance_comment, write_file, write_json_file
+from ._args import add_format, integer
+from ._output import (
+    check_output,
+    emit_json,
+    provenance,
+    provenance_comment,
+    stderr,
+    stdout,
+    write_json_file,
+)
 
 __all__ = ["add_analysis_options", "add_parsers", "add_reader_options", "analysis_options",
            "reader_options", "run_analyze", "run_finger_profile", "run_indentation",
@@ -87,6 +95,26 @@ def _csv_text(analyses) -> str:
     return buf.getvalue()
 
 
+def _plot_names(files) -> list[str]:
+    """One plot name per recording: its stem, prefixed by its folders where two stems meet
+    (``day1/rec.csv`` and ``day2/rec.csv`` -> ``day1_rec.png``, ``day2_rec.png``)."""
+    stems = [Path(f).stem for f in files]
+    names = []
+    for f, stem in zip(files, stems, strict=True):
+        if stems.count(stem) == 1:
+            names.append(stem + ".png")
+            continue
+        parts = Path(f).with_suffix("").parts
+        names.append("_".join(p for p in parts[-2:] if p not in ("/", "..", ".")) + ".png")
+    seen: dict[str, int] = {}
+    out = []
+    for n in names:                        # still equal (same path twice): number them
+        k = seen.get(n, 0)
+        seen[n] = k + 1
+        out.append(n if k == 0 else n.replace(".png", f"-{k + 1}.png"))
+    return out
+
+
 def run_analyze(args) -> int:
     """``tactile analyze``: recordings to coefficients of friction per stroke (Paper E).
 
@@ -119,9 +147,9 @@ def run_analyze(args) -> int:
         analyses.append(an)
     if errors:
         for e in errors:
-            print(f"tactile: error: {e}", file=sys.stderr)
+            print(f"tactile: error: {e}", file=stderr())
         print(f"tactile: error: {len(errors)} of {len(args.files)} file(s) could not be read; "
-              "nothing was written", file=sys.stderr)
+              "nothing was written", file=stderr())
         return 2
     repeats = None
     per_file = [a.friction_coefficient for a in analyses if np.isfinite(a.friction_coefficient)]
@@ -134,19 +162,21 @@ def run_analyze(args) -> int:
     payload = {"files": [a.as_json() for a in analyses], "repeats": repeats,
                "options": {k: v for k, v in vars(aopts).items()}}
     if args.output:
-        out = Path(args.output)
-        out.mkdir(exist_ok=True)
+        from ..fileio import atomic_directory
         from ..measurement.plots import plot_recording
 
-        for rec, an in zip(recordings, analyses, strict=True):
-            png = plot_recording(rec, an, aopts.min_normal_load)
-            write_file(out / (Path(rec.path).stem + ".png"), png)
-        write_file(out / "strokes.csv", provenance_comment(args.argv) + _csv_text(analyses))
-        write_json_file(out / "analysis.json", payload, args.argv)
+        with atomic_directory(args.output, overwrite=args.overwrite, inputs=args.files,
+                              provenance=provenance(args.argv)) as out:
+            for rec, an, name in zip(recordings, analyses, _plot_names(args.files),
+                                     strict=True):
+                (out / name).write_bytes(plot_recording(rec, an, aopts.min_normal_load))
+            (out / "strokes.csv").write_text(provenance_comment(args.argv)
+                                             + _csv_text(analyses), encoding="utf-8")
+            write_json_file(out / "analysis.json", payload, args.argv)
     if args.format == "json":
         emit_json(payload, args.argv)
     elif args.format == "csv":
-        sys.stdout.write(_csv_text(analyses))
+        stdout().write(_csv_text(analyses))
     else:
         for an in analyses:
             print(f"{an.path}: mu = {an.friction_coefficient:.3f} (population SD "
@@ -235,6 +265,7 @@ def run_finger_profile(args) -> int:
                          "ridge_area_ratio": finger.ridge_area_ratio}
     payload["standard_error"] = se
     if args.output:
+        check_output(args.output)
         write_finger_file(args.output, finger, uncertainties=se,
                           provenance=provenance(args.argv))
         payload["output"] = str(args.output)
@@ -332,9 +363,11 @@ def run_simulate(args) -> int:
                              normal_load=float(as_si(args.load, "--load", "N")),
                              stick_slip_strokes=stick, seed=args.seed, sample_rate=rate)
     p = provenance(args.argv)
+    truth = Path(args.output).with_suffix(".truth.json")
+    check_output(args.output)
+    check_output(truth)
     sim.write_csv(args.output, force_unit=args.force_unit,
                   comment=f"tactile-friction {p['version']}\ncommand: {p['command']}")
-    truth = Path(args.output).with_suffix(".truth.json")
     write_json_file(truth, {"towards": sim.towards, "strokes": [vars(s) for s in sim.strokes]},
                     args.argv)
     payload = {"output": str(args.output), "truth": str(truth), "samples": int(sim.time.size),
@@ -368,7 +401,9 @@ def add_analysis_options(parser) -> None:
     parser.add_argument("--min-stroke-duration", default="0.3s", metavar="TIME")
     parser.add_argument("--stick-slip-min-drop", default="0.03", metavar="MU",
                         help="smallest drop of mu counted as a slip (default 0.03)")
-    parser.add_argument("--stick-slip-min-events", type=int, default=3)
+    parser.add_argument("--stick-slip-min-events", default=3,
+                        type=integer("--stick-slip-min-events", 2, 10**6),
+                        help="fewest regular slips that make a stroke stick-slip (default 3)")
     parser.add_argument("--adhesion-force", metavar="FORCE",
                         help="predicted adhesion force: also report mu_real (Eq 4.3)")
 
@@ -463,7 +498,7 @@ def add_parsers(sub) -> None:
 
     si = sub.add_parser("simulate", help="write a simulated recording with its ground truth")
     si.add_argument("--output", required=True, metavar="FILE.csv")
-    si.add_argument("--strokes", type=int, default=None,
+    si.add_argument("--strokes", type=integer("--strokes", 1, 10**6), default=None,
                     help="number of strokes (default 10; not with --duration)")
     si.add_argument("--duration", metavar="TIME",
                     help="length of the recording, e.g. 1h or 90s: the strokes repeat to fill it "
@@ -475,6 +510,6 @@ def add_parsers(sub) -> None:
     si.add_argument("--stick-slip", default="", metavar="INDICES",
                     help="strokes with stick-slip, e.g. 2,5")
     si.add_argument("--force-unit", choices=("N", "mN"), default="N")
-    si.add_argument("--seed", type=int, default=None)
+    si.add_argument("--seed", type=integer("--seed", 0, 2**32 - 1), default=None)
     add_format(si)
     si.set_defaults(run=run_simulate)

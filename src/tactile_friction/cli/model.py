@@ -12,12 +12,13 @@ from ._args import (
     add_law_parameters,
     add_skin_state,
     hydration_of,
+    integer,
     law_parameters,
     quantity,
     quantity_or_none,
     quantity_or_range,
 )
-from ._output import emit_json, format_quantity, table
+from ._output import emit_json, format_quantity, number, table
 
 __all__ = ["add_parsers", "run_predict", "run_presets", "run_probe", "run_skin_contact",
            "run_skin_modulus"]
@@ -137,11 +138,12 @@ def run_predict(args) -> int:
         return 0
     units = result.units()
     mu = d["friction_coefficient"]
-    share = d["adhesion_friction_coefficient"] / mu if mu else float("nan")
-    rows = [("friction coefficient", f"{mu:.3f}"),
-            ("  adhesion part", f"{d['adhesion_friction_coefficient']:.3f}  ({share:.0%})"),
+    adh, dfm = d["adhesion_friction_coefficient"], d["deformation_friction_coefficient"]
+    share = adh / mu if mu and adh is not None else None
+    rows = [("friction coefficient", number(mu, ".3f")),
+            ("  adhesion part", f"{number(adh, '.3f')}  ({number(share, '.0%')})"),
             ("  deformation part",
-             f"{d['deformation_friction_coefficient']:.3f}  ({1 - share:.0%})")]
+             f"{number(dfm, '.3f')}  ({number(None if share is None else 1 - share, '.0%')})")]
     rows += [(key.replace("_", " "), format_quantity(d[key], units.get(key, "")))
              for key in _PREDICT_ROWS]
     inp = d["inputs"]
@@ -505,9 +507,10 @@ def _add_predict(sub) -> None:
                                                             "(default 0.55)")
     add_finger(p)
     add_calibration(p)
-    p.add_argument("--samples", type=int, default=0,
+    p.add_argument("--samples", type=integer("--samples", 0, 10**6), default=0,
                    help="Monte Carlo draws for a population band (median, 5-95%%) of mu")
-    p.add_argument("--seed", type=int, default=None, help="seed of the Monte Carlo draws")
+    p.add_argument("--seed", type=integer("--seed", 0, 2**32 - 1), default=None,
+                   help="seed of the Monte Carlo draws (default: a new one each run)")
     p.add_argument("--shear-strength-at", choices=("reference", "contact"), default="reference",
                    help="on damp skin or a soft countersurface, evaluate the shear-strength law "
                         "on the calibrated contact (default: the interface keeps its shear "
@@ -582,7 +585,8 @@ def _add_probe(sub) -> None:
                          "Ch 2.3 constants read in SI")
     pr.add_argument("--adhesion", choices=("macro", "none"), default="macro",
                     help="JKR on the whole probe (default) or none")
-    pr.add_argument("--points", type=int, default=50, help="loads in the range (default 50)")
+    pr.add_argument("--points", type=integer("--points", 2, 10**6), default=50,
+                    help="loads in the range (default 50)")
     add_format(pr)
     pr.set_defaults(run=run_probe)
 

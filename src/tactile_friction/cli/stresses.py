@@ -59,7 +59,8 @@ def _contour_png(a: float, p0: float, mu: float, nu: float, best) -> bytes:
                  f"a = {format_quantity(a, 'm')}, p0 = {format_quantity(p0, 'Pa')}")
     ax.legend(loc="lower right", fontsize=8)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
+    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight",
+                metadata={"Software": "tactile-friction"})
     return buf.getvalue()
 
 

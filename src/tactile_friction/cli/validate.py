@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 from ..units import InputError
 from ._args import add_calibration, add_format
@@ -76,9 +77,15 @@ def run_validate(args) -> int:
             bar.update(1)
 
         results = run_checks(specs, progress=tick, calibration=calibration)
-        html_path, json_path = write_report(args.output, results, command=command,
-                                            version=provenance(args.argv)["version"],
-                                            figures_progress=tick, calibration=calibration)
+        from ..fileio import atomic_directory
+
+        with atomic_directory(args.output, overwrite=args.overwrite,
+                              provenance=provenance(args.argv)) as tmp:
+            html_tmp, json_tmp = write_report(tmp, results, command=command,
+                                              version=provenance(args.argv)["version"],
+                                              figures_progress=tick, calibration=calibration)
+        html_path = Path(args.output) / html_tmp.name
+        json_path = Path(args.output) / json_tmp.name
     failing = [r for r in results if r.section == "reproduction" and not r.agrees]
     status = 1 if failing else 0
     if args.format == "json":

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+from pathlib import Path
 
 import numpy as np
 
@@ -50,12 +51,13 @@ def plot_recording(rec: Recording, analysis: RecordingAnalysis, min_normal_load:
     finite = mu[np.isfinite(mu)]
     ax.set_ylim(0, max(0.1, float(np.percentile(finite, 99.5)) * 1.3) if finite.size else 1)
     ax.legend(fontsize=8, loc="upper right")
-    ax.set_title(f"{rec.path}: mu = {analysis.friction_coefficient:.3f} "
+    ax.set_title(f"{Path(rec.path).name}: mu = {analysis.friction_coefficient:.3f} "
                  f"(SD {analysis.friction_coefficient_sd:.3f}, {len(analysis.strokes)} strokes)")
     az.plot(rec.time, rec.fz, color="C1", lw=0.8)
     az.axhline(min_normal_load, color="0.5", ls=":", lw=0.8)
     az.set_ylabel("Fz [N]")
     az.set_xlabel("time [s]")
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
+    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight",
+                metadata={"Software": "tactile-friction"})
     return buf.getvalue()

@@ -435,7 +435,7 @@ def render_all(progress=None, results=None, calibration=None) -> list[tuple[str,
         for name, caption, make, section in FIGURES:
             fig = make(_Figures, ctx)
             buf = io.BytesIO()
-            fig.savefig(buf, format="png")
+            fig.savefig(buf, format="png", metadata={"Software": "tactile-friction"})
             out.append((name, caption, buf.getvalue(), section))
             if progress is not None:
                 progress(name)

@@ -195,6 +195,7 @@ def create_app(*, max_upload: int = DEFAULT_MAX_UPLOAD, uploads: str | Path | No
             shutil.rmtree(folder, ignore_errors=True)
 
     app = FastAPI(title="tactile-friction", version=__version__, lifespan=lifespan,
+                  docs_url=None, redoc_url=None,       # they load scripts from a CDN
                   description="The friction a finger feels on a surface: the JSON API of "
                               "`tactile serve`. Every endpoint runs the command of the same "
                               "name with `--format json`; parameters take the command's "
@@ -264,10 +265,15 @@ def create_app(*, max_upload: int = DEFAULT_MAX_UPLOAD, uploads: str | Path | No
         return answer(await run_in_threadpool(run_command, argv))
 
     async def save_upload(file: UploadFile) -> tuple[Path, str]:
-        shown = Path(file.filename or "upload").name or "upload"
+        # the upload's own name (letters, digits, ._- only) in a new private subfolder: the
+        # name a user gave is shown in plots and tables, but never chooses a folder
+        shown = Path((file.filename or "upload").replace("\\", "/")).name or "upload"
+        stem = re.sub(r"[^A-Za-z0-9._-]+", "_", Path(shown).stem).strip("._") or "upload"
         suffix = Path(shown).suffix
         suffix = suffix if _SUFFIX.fullmatch(suffix or "") else ".csv"
-        target = folder / f"{uuid.uuid4().hex}{suffix}"
+        box = folder / uuid.uuid4().hex
+        box.mkdir()
+        target = box / f"{stem[:80]}{suffix}"
         with open(target, "wb") as fh:
             while chunk := await file.read(1 << 20):
                 fh.write(chunk)
@@ -291,7 +297,7 @@ def create_app(*, max_upload: int = DEFAULT_MAX_UPLOAD, uploads: str | Path | No
                     return error
                 return await finish(argv, target, shown)
             finally:
-                target.unlink(missing_ok=True)
+                shutil.rmtree(target.parent, ignore_errors=True)
 
         endpoint.__name__ = "api_" + route.strip("/").replace("/", "_")
         app.post(route, summary=summary,
@@ -312,7 +318,7 @@ def create_app(*, max_upload: int = DEFAULT_MAX_UPLOAD, uploads: str | Path | No
                         headers={"content-disposition": "attachment; filename=strokes.csv"})
 
     async def analyze_plot(argv, target, shown):
-        out = folder / f"{uuid.uuid4().hex}.out"
+        out = target.parent / "out"
         try:
             result = await run_in_threadpool(run_command, argv + ["--output", str(out)])
             if result.status != 0:

@@ -13,7 +13,6 @@ server reads only the files uploaded to it.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import io
 import json
 import threading
@@ -151,17 +150,20 @@ def argv_from_query(path: Sequence[str], query: Iterable[tuple[str, str]],
 def run_command(argv: Sequence[str]) -> CommandResult:
     """Run ``tactile ARGV`` in this process and collect what it printed.
 
-    Commands run one at a time (their output streams are redirected while they run).
+    Commands run one at a time, their output collected from this thread's streams
+    (:func:`tactile_friction.cli._output.captured_streams`).
 
     Parameters
     ----------
     argv : sequence of str
         The arguments after ``tactile``.
     """
-    from ..cli import main
+    from ..cli import captured_streams, main
 
     out, err = io.StringIO(), io.StringIO()
-    with _LOCK, contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+    # the command's streams are this thread's own (a context variable), not sys.stdout,
+    # which other threads (the server, a test runner) may swap while it runs
+    with _LOCK, captured_streams(out, err):
         try:
             status = main(list(argv))
         except SystemExit as exc:           # argparse refusing an argument
@@ -177,8 +179,10 @@ def parse_only(argv: Sequence[str]) -> argparse.Namespace:
     argv : sequence of str
         The arguments after ``tactile``.
     """
+    from ..cli import captured_streams
+
     err = io.StringIO()
-    with contextlib.redirect_stderr(err):
+    with _LOCK, captured_streams(io.StringIO(), err):
         try:
             return _parser().parse_args(list(argv))
         except SystemExit:

@@ -103,5 +103,6 @@ def plot_surface(patch, *, contacts: dict | None = None, spectrum=None,
     if title:
         fig.suptitle(title, fontsize=10)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
+    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight",
+                metadata={"Software": "tactile-friction"})
     return buf.getvalue()

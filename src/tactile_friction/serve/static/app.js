@@ -147,8 +147,8 @@
     if (texture === "custom") {
       const r = $("tip-radius").value.trim();
       const s = $("spacing").value.trim();
-      if (!(Number(r) > 0)) throw new ApiError("tip radius: enter a positive number of µm", 0);
-      if (!(Number(s) > 0)) throw new ApiError("spacing: enter a positive number of µm", 0);
+      if (!r) throw new ApiError("tip radius: enter a number of µm", 0);    // the API checks the rest
+      if (!s) throw new ApiError("spacing: enter a number of µm", 0);
       p["tip-radius"] = `${r}um`;
       p.spacing = `${s}um`;
     } else {
@@ -165,7 +165,7 @@
     const tex = $("texture");
     for (const [name, t] of Object.entries(presets.textures)) {
       tex.append(el("option", { value: name },
-        `${name} — R ${fmt(t.tip_radius * 1e6)} µm, L ${fmt(t.spacing * 1e6)} µm, ${t.material}`));
+        `${name} — R ${tick(t.tip_radius * 1e6)} µm, L ${tick(t.spacing * 1e6)} µm, ${t.material}`));
     }
     tex.append(el("option", { value: "custom" }, "custom tip radius and spacing"));
     tex.value = presets.textures["R5-L50"] ? "R5-L50" : Object.keys(presets.textures)[0];
@@ -173,7 +173,7 @@
     const skin = $("skin");
     for (const [name, s] of Object.entries(presets.skin_conditions)) {
       skin.append(el("option", { value: name },
-        `${name} — W₁₂ ${fmt(s.work_of_adhesion * 1e3)} mN/m, ${fmt(s.hydration)} AU, β ${fmt(s.loss_fraction)}`));
+        `${name} — W₁₂ ${tick(s.work_of_adhesion * 1e3)} mN/m, ${tick(s.hydration)} AU, β ${tick(s.loss_fraction)}`));
     }
     skin.value = presets.skin_conditions.normal ? "normal" : Object.keys(presets.skin_conditions)[0];
 
@@ -371,9 +371,12 @@
       load: `${loadText()}N`,
       skin: $("skin").value,
     };
-    if (state.mapParams && query(state.mapParams) === query(params) && state.map) return;
     const seq = ++mapSeq;
-    if (mapCtrl) mapCtrl.abort();
+    if (mapCtrl) mapCtrl.abort();         // a request in flight is for other inputs
+    if (state.map && query(state.mapParams) === query(params)) {
+      $("map-status").textContent = "";
+      return;                             // the map shown is for these inputs
+    }
     const ctrl = new AbortController();
     mapCtrl = ctrl;
     $("map-status").textContent = "computing …";
@@ -714,7 +717,7 @@
     const plotEl = $("skin-plot");
     const W = 600;
     const H = 380;
-    const plot = { x: 70, y: 14, w: W - 70 - 16, h: H - 14 - 52 };
+    const plot = { x: 84, y: 14, w: W - 84 - 26, h: H - 14 - 52 };
     const a = d.length_scale;
     const E = d.effective_modulus;
     const lo = d.effective_modulus_min;
@@ -758,8 +761,8 @@
       stroke: "#333" }));
     kids.push(svg("text", { x: plot.x + plot.w / 2, y: H - 12, "text-anchor": "middle",
       "font-size": 13, fill: "#1d232a" }, "contact length scale a"));
-    kids.push(svg("text", { x: 16, y: plot.y + plot.h / 2, "text-anchor": "middle",
-      "font-size": 13, fill: "#1d232a", transform: `rotate(-90 16 ${plot.y + plot.h / 2})` },
+    kids.push(svg("text", { x: 14, y: plot.y + plot.h / 2, "text-anchor": "middle",
+      "font-size": 13, fill: "#1d232a", transform: `rotate(-90 14 ${plot.y + plot.h / 2})` },
     "effective modulus E*eff(a)"));
     // legend
     const lg = svg("g", { transform: `translate(${plot.x + plot.w - 190},${plot.y + 10})` });
@@ -835,6 +838,7 @@
     setDownload("download-csv", null);
     setDownload("download-json", null);
     $("stroke-table").tBodies[0].replaceChildren();
+    document.querySelector("#recording-panel .rec-body").classList.remove("has-data");
     $("recording-summary").replaceChildren();
     $("recording-warnings").replaceChildren();
     const img = $("recording-plot");
@@ -890,6 +894,7 @@
     const body = $("stroke-table").tBodies[0];
     if (!file) { body.replaceChildren(); return; }
     const strokes = file.strokes || [];
+    document.querySelector("#recording-panel .rec-body").classList.add("has-data");
     body.replaceChildren(...strokes.map((s) => {
       const slip = s.stick_slip
         ? `yes: ${s.stick_slip_events} slips, ${fmt(s.stick_slip_frequency)} Hz`
