@@ -32,10 +32,7 @@ def reference_read_columns(path, columns, *, delimiter=None, units=None, optiona
     import pandas as pd
 
     units = units or {}
-    try:
-        raw = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError:
-        raise MeasurementFileError(path, None, "not a text file (UTF-8 expected)") from None
+    raw, _ = mio._decode_text(path.read_bytes(), path)      # UTF-8, UTF-16 (BOM), Latin-1
     lines = raw.splitlines()
     content = [i for i, line in enumerate(lines)
                if line.strip() and not line.lstrip().startswith("#")]
@@ -49,6 +46,12 @@ def reference_read_columns(path, columns, *, delimiter=None, units=None, optiona
         raise MeasurementFileError(path, header_line + 1, "no data rows" if not data_index.size
                                    else f"fewer than {mio._COUNT.get(min_rows, min_rows)} data "
                                    "rows")
+    width = len(parsed)
+    for i in data_index:            # a non-blank cell beyond the header's is refused
+        cells = lines[i].split(delim) if delim else lines[i].split()
+        if len(cells) > width and any(c.strip() for c in cells[width:]):
+            raise MeasurementFileError(path, int(i) + 1, f"{len(cells)} cells where the "
+                                       f"header has {width}")
     body = "\n".join(lines[i] for i in data_index)
     text_cols = {where[k] for k in text if k in where}
     usecols = sorted(set(where.values()))

@@ -66,7 +66,7 @@ def test_whitespace_and_tab_delimiters(tmp_path):
     (lambda t: t.replace("\n0.10,", "\n0.10,,0.01,1.1\n#", 1), 12, "non-numeric"),
     (lambda t: t.replace("0.20,", "0.01,", 1), 22, "time does not increase"),
     (lambda t: "\n".join(line for line in t.split("\n") if not line.startswith(
-        ("0.30,", "0.31,", "0.32,", "0.33,"))), 32, "gap in the sampling"),
+        tuple(f"0.3{i}," for i in range(10)))), 32, "gap in the sampling"),
     (lambda t: t.replace(",1.100\n", ",250.0\n", 1), 12, "saturated sensor"),
 ])
 def test_malformed_file_names_line_and_problem(tmp_path, mutate, line, fragment):

@@ -23,6 +23,19 @@ from .validity import evaluate_limits
 
 __all__ = ["predict", "predict_surface", "sandpaper_summits"]
 
+def _check_shapes(**named) -> None:
+    """Refuse inputs whose shapes do not broadcast together, naming them (numpy's message
+    names only argument positions)."""
+    shapes = {k: np.shape(v) for k, v in named.items()
+              if v is not None and not isinstance(v, str) and np.shape(v) != ()}
+    try:
+        np.broadcast_shapes(*shapes.values())
+    except ValueError:
+        listed = ", ".join(f"{k} {v}" for k, v in shapes.items())
+        raise InputError(f"inputs of shapes {listed} do not broadcast together: give arrays of "
+                         "one length (or length 1), or shapes numpy broadcasts") from None
+
+
 def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | None = None,
             skin: str = "normal", work_of_adhesion=None, shear_strength=None,
             shear_law: str | ShearLaw | None = None, loss_fraction=None,
@@ -128,6 +141,9 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
     r = as_si(tip_radius, "tip_radius", "m")
     lam = as_si(spacing, "spacing", "m")
     f = as_si(normal_load, "normal_load", "N")
+    _check_shapes(tip_radius=r, spacing=lam, normal_load=f, work_of_adhesion=work_of_adhesion,
+                  shear_strength=shear_strength, loss_fraction=loss_fraction,
+                  hydration=hydration)
     st = _settle(skin, hydration, countersurface, countersurface_young_modulus,
                  countersurface_poisson_ratio, None if tex is None else tex.material,
                  work_of_adhesion, loss_fraction, finger, shear_strength, shear_law,

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
-from .validity import describe, is_valid
+from .validity import RESULT_FIELDS, describe, evaluate_results, is_valid
 
 __all__ = ["ResultMixin", "quantity_field"]
 
@@ -44,11 +45,35 @@ def _jsonable(value):
     return value
 
 
+@functools.cache
+def _checked_fields(cls) -> tuple[str, ...]:
+    """The fields of result class ``cls`` that :func:`~tactile_friction.validity.evaluate_results`
+    checks (those named in ``validity.RESULT_FIELDS``)."""
+    names = {f.name for f in dataclasses.fields(cls)}
+    return tuple(name for name in RESULT_FIELDS if name in names)
+
+
 class ResultMixin:
-    """Shared behaviour: ``valid``, ``warnings``, ``units()`` and ``to_dict()``."""
+    """Shared behaviour: ``valid``, ``warnings``, ``units()`` and ``to_dict()``.
+
+    Constructing a result (a dataclass with this mixin) adds the result checks of
+    :func:`tactile_friction.validity.evaluate_results` to its ``validity_flags``: a key result
+    (``validity.RESULT_FIELDS``) that is not finite although the inputs are, a friction
+    coefficient above 5, a contact ratio at or beyond 1. Every model chain gets them here, in
+    one place.
+    """
 
     validity_flags: np.ndarray
     inputs: dict
+
+    def __post_init__(self):
+        flags = getattr(self, "validity_flags", None)
+        if flags is None:
+            return
+        fields = {name: getattr(self, name) for name in _checked_fields(type(self))}
+        checked = evaluate_results(flags, **fields)
+        if checked is not flags:
+            object.__setattr__(self, "validity_flags", checked)     # frozen dataclasses too
 
     @property
     def valid(self):

@@ -11,19 +11,64 @@ let NaN through so that an array with missing entries gives NaN in those places 
 does); the model chains do the same for their array inputs and mark those elements invalid
 with a warning naming the parameter (:func:`tactile_friction.validity.flag_non_finite`); the
 objects, the API boundary (``predict``) and the command line reject NaN with an error.
+
+Reading a text (conventions page, "Values")
+-------------------------------------------
+A text is read by a strict grammar, never by pint's expression parser (which drops commas,
+evaluates ``5 - 3`` and reads ``5.5.5`` as a product):
+
+* **One value** is ``NUMBER [spaces] UNIT``. NUMBER is
+  ``[sign] (digits [. digits] | . digits) [(e|E) [sign] digits]`` in ASCII digits; a sign is
+  ``+``, ``-`` or the Unicode minus ``−`` (U+2212, read as ``-``). ``nan`` and ``inf`` are read
+  as numbers so that the range check names them (and refuses them unless NaN is allowed).
+  Accepted, for example: ``5um``, ``5 um``, ``5 µm``, ``5e-6 m``, ``1e-3 m``, ``.5mm``,
+  ``0.005mm``, ``20 mN/m``, ``47kPa``, ``97AU``, ``30deg``, ``1.5 N``, ``10 mm/s``,
+  ``0.17 Pa*s``, ``0.17 Pa·s``, ``1.68 /mm``, ``1 N/m^(1/2)``, ``60 mm^2``, ``60 mm**2``,
+  ``+3``, ``-0.7``, ``−0.7``.
+  Refused, with the parameter, the text, what is wrong and an example: ``5.um`` and ``5.``
+  (a decimal point needs a digit after it), ``5,5um`` and ``1,000 m`` (decimal comma: use a
+  decimal point; a comma never groups digits), ``5.5.5um`` (two decimal points), ``5 − 3``,
+  ``5*2 um``, ``2 um + 3 um``, ``5 um/2`` (an expression), ``5 um 3`` (a second number),
+  ``0.2N,0.5N`` (a list: give one value), ``1N:2N`` (a range: give one value), ``5 um)`` and
+  ``5 um;`` (text left over), ``1_000 m``, ``5`` for a quantity (no unit) and ``0.5 um`` for a
+  dimensionless parameter.
+* **UNIT** is a unit expression only: unit words (letters, ``_``, ``°``; ``µ`` and ``μ`` read
+  as ``u``) joined by ``*``, ``·``, ``/`` or spaces, parentheses, and powers ``^`` or ``**``
+  followed by a number (``m^2``, ``m^-1``, ``m^(1/2)``, ``m^(−1/2)``); a leading ``/`` is a
+  reciprocal (``/mm``). No number outside a power, no ``+`` or ``-`` outside a power, no comma.
+  The unit text goes to pint as a unit (parsed once per text, cached) and the value is
+  ``float(NUMBER) * factor``, the factor from that unit to the SI unit computed once per pair
+  (cached); a factor 1/10^k (a prefix: ``um``, ``mm^2``) divides by 10^k instead, so that
+  ``5um`` is ``5e-06`` as written, not ``5 * 1e-06 = 4.9999999999999996e-06``. An offset
+  unit (``degC``, ``degF``) is converted by pint itself (``20 degC`` is 293.15 K); no
+  parameter of the package is a temperature, so this matters only for a ``K`` target.
+* A **dimensionless** parameter (unit ``""`` or ``"1"``) takes a plain NUMBER (``0.55``,
+  ``-0.7``, ``−0.7``, ``+3``, ``1e-3``): no unit, no percent, no expression.
+* One value is at most 200 characters (its unit at most 64); a longer text is refused at once,
+  so reading is linear in the length of the text.
+* A **list** (:func:`parse_list`) separates values with commas, each a value as above; in a
+  quantity parameter every element carries its unit (``0.2N,0.5N,1N``), so ``5,5um`` is
+  refused (its first element has no unit), never read as 55 um. An empty element (``1N,,2N``,
+  ``1N,``) is refused. In a dimensionless parameter ``0,5`` is the list (0, 5): a comma always
+  separates values there.
+* A **range** (:func:`parse_range`) is ``START:STOP[:COUNT[:lin|log]]``, START and STOP each
+  one value as above, COUNT a whole number (ASCII digits) from 2 to 10^8.
+* :func:`parse_values` reads any of the three: a range when the text holds ``:``, a list when
+  it holds ``,``, else one value.
 """
 
 from __future__ import annotations
 
 import contextvars
 import math
+import re
 from functools import lru_cache
 from typing import Any
 
 import numpy as np
 
 __all__ = ["InputError", "as_si", "check_array", "format_range", "grid_shape", "length_pair",
-           "lookup", "parse_range", "ureg", "validated"]
+           "lookup", "parse_list", "parse_range", "parse_values", "ureg", "validated"]
 
 
 class InputError(ValueError):
@@ -173,34 +218,15 @@ def check_array(x: Any, name: str, unit: str = "", *, minimum: float | None = 0.
     return arr
 
 
-def _parse_text(text: str, name: str, unit: str):
-    reg = ureg()
-    s = text.strip()
-    try:
-        float(s)
-        bare = True
-    except ValueError:
-        bare = False
-    if bare and unit not in ("", "1"):
-        raise InputError(f"{name} = {text!r} has no unit: give a quantity such as "
-                         f"'{s} {_example_unit(unit)}' (expected a {_dimension_name(unit)})")
-    if bare:
-        return float(s)
-    try:
-        q = reg.Quantity(s.replace("µ", "u").replace("μ", "u"))
-    except Exception as exc:  # pint raises several exception types for bad text
-        raise InputError(f"{name} = {text!r} is not a quantity with a unit "
-                         f"(expected a {_dimension_name(unit)}, e.g. '{_example(unit)}')") from exc
-    return q
-
-
 _EXAMPLES = {"m": "5 um", "N": "1 N", "Pa": "47 kPa", "N/m": "20 mN/m", "m/s": "10 mm/s",
              "Pa*s": "0.17 Pa*s", "kg/m^3": "900 kg/m^3", "kg/m^2": "1.5e-8 kg/m^2",
              "1/m": "1.68 /mm", "1/m^2": "11.7 /mm^2", "s": "1 s", "m^2": "60 mm^2",
-             "N/m^(1/2)": "1 N/m^(1/2)", "AU": "97 AU"}
+             "N/m^(1/2)": "1 N/m^(1/2)", "AU": "97 AU", "": "0.5", "1": "0.5", "rad": "30 deg",
+             "Hz": "1 kHz", "byte": "10 MB"}
 _NAMES = {"m": "length", "N": "force", "Pa": "pressure or modulus", "N/m": "surface energy",
           "m/s": "velocity", "1/m": "line density", "1/m^2": "areal density", "s": "time",
-          "m^2": "area", "AU": "Corneometer reading"}
+          "m^2": "area", "AU": "Corneometer reading", "rad": "angle", "Hz": "frequency",
+          "byte": "size"}
 
 
 def _example(unit: str) -> str:
@@ -215,6 +241,286 @@ def _dimension_name(unit: str) -> str:
     return f"{_NAMES.get(unit, 'quantity')} in units convertible to {unit}"
 
 
+# --- reading a text: the strict grammar of the module docstring -------------------------------
+
+#: The longest text of one value, and of its unit, that is read (a longer one is refused at once).
+_MAX_TEXT = 200
+_MAX_UNIT = 64
+_MINUS = "\u2212"
+
+_NUMBER = re.compile(r"[+\-\u2212]?(?:(?:[0-9]+(?:\.[0-9]+)?|\.[0-9]+)(?:[eE][+\-\u2212]?[0-9]+)?"
+                     r"|(?i:nan|inf(?:inity)?)(?![^\W\d_]))")
+#: The leading run of digits and points (two points in it: "5.5.5um").
+_HEAD = re.compile(r"[+\-\u2212]?[0-9.]*")
+#: One comma between a whole number and a digit: "5,5um", "2,5 um", "0,5 N", ",5 um".
+_DECIMAL_COMMA = re.compile(r"[+\-\u2212]?[0-9]*,[0-9]")
+_WHOLE = re.compile(r"[+\-\u2212]?[0-9]+")
+_COUNT = re.compile(r"[0-9]+")
+
+_TOKEN = re.compile(r"""\s*(?:
+      (?P<word>(?:[^\W\d_]|°)(?:[^\W\d]|°)*)      # a unit word: letters, _, °, ², µ ...
+    | (?P<pow>\*\*|\^)
+    | (?P<mul>[*·⋅])
+    | (?P<div>/)
+    | (?P<lp>\()
+    | (?P<rp>\))
+    | (?P<num>[0-9]+(?:\.[0-9]+)?)
+    | (?P<sign>[+\-\u2212])
+    | (?P<other>\S))""", re.VERBOSE)
+
+
+class _Refusal(Exception):
+    """Why a text is not a value: the words that follow ``NAME = 'TEXT'`` in the message."""
+
+    def __init__(self, problem: str, kind: str = ""):
+        super().__init__(problem)
+        self.kind = kind
+
+
+class _UnitSyntax(Exception):
+    def __init__(self, kind: str, at: int):
+        super().__init__(kind)
+        self.kind = kind            # "expression", "incomplete" or "leftover"
+        self.at = at                # where in the unit text
+
+
+def _unit_syntax(text: str) -> str:
+    """The unit text checked against the unit grammar and spelled for pint.
+
+    Grammar: ``expr := ['/'] term ((['*' | '/']) term)*``, ``term := (word | '(' expr ')')
+    [('^' | '**') exponent]``, ``exponent := number | '(' number ['/' number] ')'`` with
+    ``number := [sign] digits ['.' digits]``. Raises :class:`_UnitSyntax` (``expression`` for
+    a number or sign out of place or an operator before one, ``incomplete`` for a unit that
+    ends too early, ``leftover`` for anything else).
+    """
+    toks: list[tuple[str, str, int]] = []
+    pos = 0
+    while pos < len(text):
+        m = _TOKEN.match(text, pos)
+        if m is None:                       # only trailing whitespace is left
+            break
+        kind = m.lastgroup or "other"
+        toks.append((kind, m.group(kind), m.start(kind)))
+        pos = m.end()
+    out: list[str] = []
+    i = 0
+
+    def peek() -> str | None:
+        return toks[i][0] if i < len(toks) else None
+
+    def fail():
+        if i >= len(toks):
+            raise _UnitSyntax("incomplete", len(text))
+        k = toks[i][0]
+        after = toks[i + 1][0] if i + 1 < len(toks) else None
+        numeric = k in ("num", "sign") or k in ("mul", "div", "pow") and after in ("num", "sign")
+        raise _UnitSyntax("expression" if numeric else "leftover", toks[i][2])
+
+    def take() -> str:
+        nonlocal i
+        i += 1
+        return toks[i - 1][1]
+
+    def number():
+        sign = ""
+        if peek() == "sign":
+            sign = "" if take() == "+" else "-"
+        if peek() != "num":
+            fail()
+        out.append(sign + take())
+
+    def exponent():
+        if peek() == "lp":
+            out.append(take())
+            number()
+            if peek() == "div":
+                out.append(take())
+                number()
+            if peek() != "rp":
+                fail()
+            out.append(take())
+        else:
+            number()
+
+    def term():
+        k = peek()
+        if k == "word":
+            out.append(take().replace("µ", "u").replace("μ", "u"))
+        elif k == "lp":
+            out.append(take())
+            expr(top=False)
+            if peek() != "rp":
+                fail()
+            out.append(take())
+        else:
+            fail()
+        if peek() == "pow":
+            take()
+            out.append("**")
+            exponent()
+
+    def expr(top: bool):
+        if top and peek() == "div":
+            out.append("1")
+            out.append(take())
+        term()
+        while True:
+            k = peek()
+            if k in ("mul", "div"):
+                out.append("*" if take() != "/" else "/")
+                term()
+            elif k in ("word", "lp"):       # a space between unit words: a product
+                term()
+            else:
+                break
+
+    expr(top=True)
+    if i < len(toks):
+        fail()
+    return " ".join(out)
+
+
+@lru_cache(maxsize=4096)
+def _syntax(text: str) -> tuple[str, str, int]:
+    """``(pint spelling, "", 0)`` of a unit text, or ``("", kind, position)`` (cached)."""
+    try:
+        return _unit_syntax(text), "", 0
+    except _UnitSyntax as exc:
+        return "", exc.kind, exc.at
+
+
+@lru_cache(maxsize=1024)
+def _pint_unit(text: str) -> Any:
+    """The pint unit of a unit text (``"1"`` and ``""``: dimensionless); cached by text."""
+    return ureg().Unit(text if text not in ("", "1") else "dimensionless")
+
+
+@lru_cache(maxsize=4096)
+def _factor(spelling: str, target: str) -> tuple[str, Any]:
+    """How a unit (pint spelling) converts to ``target``, computed once per pair.
+
+    ``("factor", f)`` (value * f), ``("divisor", d)`` (value / d, when the factor is 1/d for a
+    whole d: ``5 um`` is then 5e-06, the float nearest to 5 * 10^-6, not 5 * 1e-06 =
+    4.9999999999999996e-06), ``("offset", unit)`` (pint converts each value), ``("unknown",
+    pint's message)`` or ``("dimension", None)``.
+    """
+    import pint
+
+    try:
+        u = _pint_unit(spelling)
+    except Exception as exc:                # pint raises several exception types for bad text
+        return "unknown", " ".join(str(exc).split())
+    reg = ureg()
+    tgt = _pint_unit(target)
+    try:
+        one = reg.Quantity(1.0, u).to(tgt).magnitude
+        zero = reg.Quantity(0.0, u).to(tgt).magnitude
+    except pint.DimensionalityError:
+        return "dimension", None
+    except Exception as exc:                # e.g. an offset unit in a product (degC/s)
+        return "unknown", " ".join(str(exc).split())
+    if zero != 0:
+        return "offset", u
+    one = float(one)
+    if 0 < one < 1:           # a prefix such as u or m: divide by 10^k, exact for 5 um -> 5e-06
+        inverse = round(1.0 / one)
+        if inverse >= 2 and abs(1.0 / inverse - one) <= 1e-15 * one:
+            return "divisor", float(inverse)
+    return "factor", one
+
+
+def _read(text: str, unit: str) -> float:
+    """One value of the strict grammar in SI ``unit``; raises :class:`_Refusal`."""
+    s = text.strip()
+    dimensionless = unit in ("", "1")
+    ex = _example(unit)
+    one = "one plain number" if dimensionless else "one number followed by its unit"
+    if not s:
+        raise _Refusal(f"is empty: give a value, e.g. '{ex}'", "empty")
+    if len(s) > _MAX_TEXT:
+        raise _Refusal(f"is too long for one value ({len(s)} characters, at most {_MAX_TEXT}): "
+                       f"give {one}, e.g. '{ex}'")
+    if "," in s:
+        if s.count(",") == 1 and _DECIMAL_COMMA.match(s):
+            raise _Refusal(f"has a decimal comma: use a decimal point: "
+                           f"'{s.replace(',', '.')}' (a comma never groups digits)")
+        first = s.split(",", 1)[0].strip() or ex
+        raise _Refusal(f"is a list where one value is expected: give one value, e.g. '{first}'")
+    if ":" in s:
+        first = s.split(":", 1)[0].strip() or ex
+        raise _Refusal(f"is a range where one value is expected: give one value, "
+                       f"e.g. '{first}'")
+    if _HEAD.match(s).group().count(".") > 1:
+        raise _Refusal(f"has two decimal points: give one number with one decimal point, "
+                       f"e.g. '{ex}'")
+    m = _NUMBER.match(s)
+    if m is None:
+        if dimensionless:
+            raise _Refusal(f"is not a number: give a plain number, e.g. '{ex}'")
+        raise _Refusal(f"is not a quantity with a unit: it must start with a number (expected "
+                       f"a {_dimension_name(unit)}, e.g. '{ex}')")
+    num = m.group()
+    after = s[m.end():]
+    if after[:1] == "." and not after[1:2].isdigit() and num[-1:].isdigit() \
+            and "e" not in num.lower():
+        raise _Refusal(f"has a decimal point with no digit after it: write "
+                       f"'{num}.0{after[1:]}' or '{num}{after[1:]}'")
+    value = float(num.replace(_MINUS, "-"))
+    rest = after.strip()
+    if not rest:
+        if dimensionless:
+            return value
+        raise _Refusal(f"has no unit: give a quantity such as '{s} {_example_unit(unit)}' "
+                       f"(expected a {_dimension_name(unit)})", "no unit")
+    if len(rest) > _MAX_UNIT:
+        raise _Refusal(f"has a unit too long to read ({len(rest)} characters, at most "
+                       f"{_MAX_UNIT}): give {one}, e.g. '{ex}'")
+    spelling, kind, at = _syntax(rest)
+    if kind == "expression":
+        raise _Refusal(f"is an expression or holds a second number ({rest[at:]!r}): "
+                       f"give {one}, e.g. '{ex}'")
+    if kind == "incomplete":
+        raise _Refusal(f"has an incomplete unit ({rest!r}): give {one}, e.g. '{ex}'")
+    if kind:
+        tail = rest[at:]
+        raise _Refusal(f"has text left over ({tail!r}) that is not part of a unit: "
+                       f"give {one}, e.g. '{ex}'")
+    if dimensionless:
+        raise _Refusal(f"takes a plain number, without a unit: e.g. '{num}'", "unit")
+    how, data = _factor(spelling, unit)
+    if how == "factor":
+        return value * data
+    if how == "divisor":
+        return value / data
+    if how == "offset":
+        return float(ureg().Quantity(value, data).to(_pint_unit(unit)).magnitude)
+    if how == "dimension":
+        raise _Refusal(f"has the wrong dimension: expected a {_dimension_name(unit)} "
+                       f"(e.g. '{ex}')", "dimension")
+    raise _Refusal(f"is not a quantity with a unit: {rest!r} is not a known unit ({data}; "
+                   f"expected a {_dimension_name(unit)}, e.g. '{ex}')", "unknown")
+
+
+def _quote(text: Any) -> str:
+    """``repr`` of a value for a message; a text longer than 100 characters is shortened."""
+    if isinstance(text, str) and len(text) > 100:
+        return f"{text[:60]!r}... ({len(text)} characters)"
+    return repr(text)
+
+
+_ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
+             "ninth", "tenth")
+
+
+def _ordinal(i: int) -> str:
+    """``first`` for index 0, ... ``tenth``, then ``11th``, ``21st``, ``22nd`` ..."""
+    if i < len(_ORDINALS):
+        return _ORDINALS[i]
+    n = i + 1
+    suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
+    return f"{n}{suffix}"
+
+
 def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
           maximum: float | None = None, min_inclusive: bool = False,
           max_inclusive: bool = True, allow_nan: bool = False) -> np.ndarray | float:
@@ -223,8 +529,10 @@ def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
     Parameters
     ----------
     value : float, array, str or pint.Quantity
-        A number or array is taken as already in SI ``unit``; text must carry its unit
-        (``"5 um"``) unless ``unit`` is dimensionless; a pint quantity is converted.
+        A number or array is taken as already in SI ``unit``; text is one value of the strict
+        grammar of the module docstring and must carry its unit (``"5 um"``) unless ``unit`` is
+        dimensionless (then a plain number, ``"−0.7"``); a pint quantity is converted. A list
+        or a range in the text is refused (:func:`parse_values` reads those).
     name : str
         Parameter name used in error messages (``tip_radius``).
     unit : str
@@ -247,7 +555,10 @@ def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
             return v
     original = value
     if isinstance(value, str):
-        value = _parse_text(value, name, unit)
+        try:
+            value = _read(value, unit)
+        except _Refusal as exc:
+            raise InputError(f"{name} = {_quote(original)} {exc}") from None
     if hasattr(value, "units") and hasattr(value, "magnitude"):
         target = unit if unit not in ("",) else "dimensionless"
         try:
@@ -268,7 +579,7 @@ def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
     except InputError as exc:
         if isinstance(original, str):
             msg = str(exc).split(" is ", 1)[1] if " is " in str(exc) else str(exc)
-            raise InputError(f"{name} = {original!r} is {msg}") from None
+            raise InputError(f"{name} = {_quote(original)} is {msg}") from None
         raise
     finally:
         _VALIDATED.reset(token)
@@ -296,19 +607,122 @@ def lookup(table: dict, name: str, parameter: str):
                          f"{', '.join(table)}") from None
 
 
-def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
-                log: bool | None = None, min_inclusive: bool = False) -> np.ndarray:
-    """Parse ``START:STOP[:COUNT]`` (each with its unit) into an array of SI values.
+def _limits_check(values: np.ndarray, parts: list[str], text: str, name: str, unit: str,
+                  limits: dict) -> None:
+    """Range-check the elements of a list; an error names the element and its text."""
+    token = _VALIDATED.set(False)       # a boundary: it checks even inside validated()
+    try:
+        try:
+            check_array(values, name, unit, **limits)
+            return
+        except InputError:
+            pass
+        for i, v in enumerate(values):
+            try:
+                check_array(v, name, unit, **limits)
+            except InputError as exc:
+                msg = str(exc).split(" is ", 1)[1] if " is " in str(exc) else str(exc)
+                raise InputError(f"{name} = {_quote(text)}: its {_ordinal(i)} element "
+                                 f"{_quote(parts[i])} is {msg}") from None
+    finally:
+        _VALIDATED.reset(token)
 
-    Log spacing is used when ``log`` is True, or when ``log`` is None and STOP/START >= 100
-    (quantities spanning decades); ``START:STOP:COUNT:lin`` or ``:log`` forces the spacing.
+
+def _list_example(parts: list[str], unit: str) -> str:
+    """The list with the unit of its first element that has one added to every element
+    without one (``5,5um`` -> ``5um,5um``); a generic example when none has a unit."""
+    suffix = ""
+    for p in parts:
+        m = _NUMBER.match(p)
+        if m and p[m.end():].strip():
+            suffix = p[m.end():]
+            break
+    if not suffix:
+        suffix = " " + _example_unit(unit)
+    return ",".join(p if (m := _NUMBER.match(p)) is None or p[m.end():].strip() else p + suffix
+                    for p in parts)
+
+
+def parse_list(text: str, name: str, unit: str, *, minimum: float | None = 0.0,
+               maximum: float | None = None, min_inclusive: bool = False,
+               max_inclusive: bool = True, allow_nan: bool = False) -> np.ndarray:
+    """Parse a comma-separated list of values (each with its unit) into an array of SI values.
+
+    Every element is one value of the strict grammar (module docstring): in a quantity
+    parameter each carries its unit (``"0.2N,0.5N,1N"``), so ``"5,5um"`` is refused (its first
+    element has no unit, and the message suggests ``'5.5um'`` too), never read as 55 um; in a
+    dimensionless parameter the elements are plain numbers (``"0.1,0.2,−0.3"``). An empty
+    element is refused. One value without a comma is a list of one.
+
+    Parameters
+    ----------
+    text : str
+        The list, e.g. ``"0.2N,0.5N,1N"``.
+    name : str
+        Parameter name used in error messages.
+    unit : str
+        SI unit of the result (``""`` for plain numbers).
+    minimum, maximum, min_inclusive, max_inclusive, allow_nan
+        Valid range of every element, as for :func:`as_si`.
+
+    Returns
+    -------
+    numpy.ndarray
+        The values in SI, one per element.
+
+    Examples
+    --------
+    >>> parse_list("0.2N, 500mN,1 N", "--load", "N")
+    array([0.2, 0.5, 1. ])
+    """
+    if not isinstance(text, str):
+        raise InputError(f"{name} = {_quote(text)} is not a text: expected values separated "
+                         f"by commas, e.g. '{_list_example([], unit)}'")
+    parts = [p.strip() for p in text.split(",")]
+    values = np.empty(len(parts))
+    for i, part in enumerate(parts):
+        where = f"{name} = {_quote(text)}: its {_ordinal(i)} element"
+        if not part:
+            example = _list_example([p for p in parts if p] or ["0.2", "0.5"], unit)
+            raise InputError(f"{where} is empty: give values separated by commas, "
+                             f"e.g. '{example}'")
+        try:
+            values[i] = _read(part, unit)
+        except _Refusal as exc:
+            problem = str(exc)
+            if exc.kind == "no unit":
+                problem = (f"has no unit: in a list every element carries its unit, "
+                           f"e.g. '{_list_example(parts, unit)}'")
+                if len(parts) == 2 and _WHOLE.fullmatch(parts[0]) and parts[1][:1].isdigit():
+                    problem += (f"; if {_quote(text.strip())} is one number, use a decimal point: "
+                                f"'{text.strip().replace(',', '.')}'")
+            raise InputError(f"{where} {_quote(part)} {problem}") from None
+    _limits_check(values, parts, text, name, unit,
+                  dict(minimum=minimum, maximum=maximum, min_inclusive=min_inclusive,
+                       max_inclusive=max_inclusive, allow_nan=allow_nan))
+    return values
+
+
+def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
+                log: bool | None = None, min_inclusive: bool = False,
+                minimum: float | None = 0.0, maximum: float | None = None,
+                max_inclusive: bool = True) -> np.ndarray:
+    """Parse ``START:STOP[:COUNT[:lin|log]]`` (each with its unit) into an array of SI values.
+
+    START and STOP are each one value of the strict grammar (module docstring), STOP > START;
+    COUNT is a whole number (ASCII digits) from 2 to 10^8, ``default_count`` when it is left
+    out or empty (``0.01N:2N``, ``0.01N:2N::log``). A fourth field ``lin`` or ``log`` forces
+    the spacing. Without it the caller's ``log`` decides: True log spacing, False linear (the
+    conventions page's ``START:STOP:COUNT``), None (the default, kept for the callers that
+    rely on it) log spacing when START > 0 and STOP/START >= 100 (quantities spanning
+    decades), linear otherwise.
 
     Parameters
     ----------
     text : str
         The range, e.g. ``"0.01N:2N:20"``.
     name : str
-        Parameter name used in error messages.
+        Parameter name used in error messages (``NAME start`` and ``NAME stop`` for the ends).
     unit : str
         SI unit of the result.
     default_count : int
@@ -316,44 +730,112 @@ def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
     log : bool or None
         Force log (True) or linear (False) spacing; None decides from the span.
     min_inclusive : bool
-        Whether START may be 0 (a depth, a work of adhesion); a log-spaced range never may.
+        Whether START may be ``minimum`` (0: a depth, a work of adhesion); a log-spaced range
+        needs START > 0 whatever the limits.
+    minimum, maximum, max_inclusive
+        Valid range of START and STOP, as for :func:`as_si` (default: positive).
     """
+    example = f"'{_range_example(unit)}'"
+    if not isinstance(text, str):
+        raise InputError(f"{name} = {_quote(text)} is not a range: expected START:STOP:COUNT, "
+                         f"e.g. {example}")
     parts = [p.strip() for p in text.split(":")]
     if len(parts) < 2 or len(parts) > 4:
-        raise InputError(f"{name} = {text!r} is not a range: expected START:STOP[:COUNT], "
-                         f"e.g. '0.01N:2N:20'")
-    start = as_si(parts[0], f"{name} start", unit, min_inclusive=min_inclusive)
-    stop = as_si(parts[1], f"{name} stop", unit)
+        raise InputError(f"{name} = {_quote(text)} is not a range: expected START:STOP[:COUNT], "
+                         f"e.g. {example}")
+    for part, what in zip(parts[:2], ("START", "STOP"), strict=True):
+        if not part:
+            raise InputError(f"{name} = {_quote(text)}: {what} is empty: expected "
+                             f"START:STOP[:COUNT], e.g. {example}")
+    limits = dict(minimum=minimum, maximum=maximum, max_inclusive=max_inclusive)
+    start = as_si(parts[0], f"{name} start", unit, min_inclusive=min_inclusive, **limits)
+    stop = as_si(parts[1], f"{name} stop", unit, **limits)
     count = default_count
     if len(parts) >= 3 and parts[2]:
-        try:
-            count = int(parts[2])
-        except ValueError:
-            raise InputError(f"{name} = {text!r}: COUNT {parts[2]!r} is not a whole number "
-                             f"(expected an integer >= 2)") from None
-        if count < 2:
-            raise InputError(f"{name} = {text!r}: COUNT = {count} is out of range: "
-                             f"expected an integer >= 2")
+        if not _COUNT.fullmatch(parts[2]):
+            raise InputError(f"{name} = {_quote(text)}: COUNT {_quote(parts[2])} is not a whole "
+                             f"number (expected an integer >= 2 and <= 10^8, e.g. {example})")
+        count = int(parts[2]) if len(parts[2]) <= 10 else _MAX_COUNT + 1
+        if not 2 <= count <= _MAX_COUNT:
+            shown = parts[2] if len(parts[2]) <= 20 else f"{parts[2][:12]}... ({len(parts[2])} digits)"
+            raise InputError(f"{name} = {_quote(text)}: COUNT = {shown} is out of range: "
+                             f"expected an integer >= 2 and <= 10^8")
     if len(parts) == 4:
         if parts[3] not in ("lin", "log"):
-            raise InputError(f"{name} = {text!r}: spacing {parts[3]!r} must be 'lin' or 'log'")
+            raise InputError(f"{name} = {_quote(text)}: spacing {_quote(parts[3])} must be 'lin' "
+                             f"or 'log'")
         log = parts[3] == "log"
     if not stop > start:
-        raise InputError(f"{name} = {text!r}: STOP must be larger than START")
+        raise InputError(f"{name} = {_quote(text)}: STOP must be larger than START")
     if log is None:
         log = start > 0 and stop / start >= 100
     if log and not start > 0:
-        raise InputError(f"{name} = {text!r}: a log-spaced range needs START > 0")
+        raise InputError(f"{name} = {_quote(text)}: a log-spaced range needs START > 0")
     if log:
         return np.geomspace(start, stop, count)
     return np.linspace(start, stop, count)
+
+
+#: The largest COUNT of a range (conventions page).
+_MAX_COUNT = 10**8
+
+
+def _range_example(unit: str) -> str:
+    ex = _example(unit)
+    m = _NUMBER.match(ex)
+    if unit in ("", "1") or m is None:
+        return "0.1:0.9:9"
+    u = ex[m.end():].strip()
+    return f"1{u}:10{u}:10"
+
+
+def parse_values(text: str, name: str, unit: str, *, default_count: int = 50,
+                 log: bool | None = None, minimum: float | None = 0.0,
+                 maximum: float | None = None, min_inclusive: bool = False,
+                 max_inclusive: bool = True, allow_nan: bool = False) -> np.ndarray | float:
+    """One value, a list or a range, as the text says: a range (:func:`parse_range`) when it
+    holds ``:``, a list (:func:`parse_list`) when it holds ``,``, else one value
+    (:func:`as_si`).
+
+    Parameters
+    ----------
+    text : str
+        ``"5um"``, ``"0.2N,0.5N,1N"`` or ``"1um:10mm:13:log"``.
+    name : str
+        Parameter name used in error messages.
+    unit : str
+        SI unit of the result (``""`` for plain numbers).
+    default_count, log
+        COUNT and spacing of a range, as for :func:`parse_range`.
+    minimum, maximum, min_inclusive, max_inclusive, allow_nan
+        Valid range of every value, as for :func:`as_si` (``allow_nan`` does not apply to a
+        range).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        A float for one value, an array for a list or a range.
+    """
+    if not isinstance(text, str):
+        raise InputError(f"{name} = {_quote(text)} is not a text: expected a value, a list or "
+                         f"a range")
+    if ":" in text:
+        return parse_range(text, name, unit, default_count=default_count, log=log,
+                           min_inclusive=min_inclusive, minimum=minimum, maximum=maximum,
+                           max_inclusive=max_inclusive)
+    limits = dict(minimum=minimum, maximum=maximum, min_inclusive=min_inclusive,
+                  max_inclusive=max_inclusive, allow_nan=allow_nan)
+    if "," in text:
+        return parse_list(text, name, unit, **limits)
+    return float(as_si(text, name, unit, **limits))
 
 
 def length_pair(value: Any, name: str = "physical_sizes", unit: str = "m",
                 factor: float = 1.0) -> tuple[float, float]:
     """Two lengths in metres from a number, a text, a pint quantity or a pair of them.
 
-    A plain number is in ``unit`` (``factor`` metres); a text or quantity carries its unit.
+    A plain number is in ``unit`` (``factor`` metres); a text or quantity carries its unit (a
+    text of two lengths is a list, :func:`parse_list`: ``"1 mm,0.8 mm"``).
 
     Parameters
     ----------
@@ -367,16 +849,20 @@ def length_pair(value: Any, name: str = "physical_sizes", unit: str = "m",
         Metres per unit of a plain number.
     """
     if isinstance(value, str):
-        parts: list[Any] = [p for p in value.split(",")]
-    elif np.ndim(value) == 0 or hasattr(value, "magnitude") and np.ndim(value.magnitude) == 0:
+        if value.count(",") > 1:
+            raise InputError(f"{name} = {_quote(value)} must give two lengths (Lx, Ly) or one "
+                             f"for a square, e.g. '100 um,80 um'")
+        sizes = parse_list(value, name, "m")        # every element with its unit
+        return float(sizes[0]), float(sizes[-1])
+    if np.ndim(value) == 0 or hasattr(value, "magnitude") and np.ndim(value.magnitude) == 0:
         parts = [value]
     else:
         parts = list(value)
     if len(parts) == 1:
         parts = parts * 2
     if len(parts) != 2:
-        raise InputError(f"{name} = {value!r} must give two lengths (Lx, Ly) or one for a square, "
-                         f"e.g. ('100 um', '80 um')")
+        raise InputError(f"{name} = {_quote(value)} must give two lengths (Lx, Ly) or one for a "
+                         f"square, e.g. ('100 um', '80 um')")
     out = []
     for p in parts:
         if isinstance(p, str) or hasattr(p, "magnitude"):

@@ -25,11 +25,21 @@ A chain that checks its inputs with a :class:`ChainInputs` checks each once: the
 records where each is not finite, and :func:`evaluate_limits` reads those masks instead of
 testing the inputs again.
 
+Results: a model chain's key results (:data:`RESULT_FIELDS`: the friction coefficient, the
+contact ratio, ...) are checked where the result is built, by :func:`evaluate_results`, which
+``results.ResultMixin`` calls when any result object is constructed (so every chain gets it in
+one place). A result field that is NaN or infinite where the inputs were finite carries
+``non_finite_result`` (bit 2^14) and ``non_finite_result_<field>`` (from bit 2^40 on, one per
+name of :data:`RESULT_FIELDS`), severity invalid, whose warning names the field; a finite
+friction coefficient above 5 carries ``friction_above_measured`` (bit 2^15, invalid: beyond any
+skin friction measured); a contact ratio at or beyond 1 carries ``contact_ratio`` (bit 1), as
+the chains' :func:`evaluate_limits` already does.
+
 The flags are an int64 bit mask (``validity_flags``, the dtype of every result; the bits are
 stored, so they never move). They are built compactly: each limit gives a boolean mask, the
 masks are combined in the narrowest unsigned integer type that holds the bits set (uint8 for
-bits 1-128, uint16 up to 2^15, uint32 with the named non-finite bits) and widened to int64
-once.
+bits 1-128, uint16 up to 2^15, uint32 with the named non-finite inputs, uint64 with the named
+non-finite results) and widened to int64 once.
 """
 
 from __future__ import annotations
@@ -43,14 +53,15 @@ import numpy as np
 from .units import _in_range, check_array
 
 __all__ = ["CHAIN_INPUTS", "COMPARISONS", "ChainInputs", "LIMITS", "LIMIT_QUANTITIES", "Limit",
-           "broadcast_shape",
-           "check_chain_input", "describe", "evaluate_limits", "flag", "flag_non_finite",
-           "is_valid"]
+           "MEASURED_FRICTION_LIMIT", "RESULT_FIELDS", "broadcast_shape",
+           "check_chain_input", "describe", "evaluate_limits", "evaluate_results", "flag",
+           "flag_non_finite", "is_valid"]
 
 #: How a :class:`Limit` recognises a violation of its quantity q against its bound b
 #: (b = ``value``, or ``value`` times the ``reference`` quantity): ``q >= b`` ... ; ``outside``:
 #: q below the first or above the second element of the ``reference`` pair (low, high);
-#: ``not finite``: q is NaN or infinite (the chain inputs).
+#: ``not finite``: q is NaN or infinite (the chain inputs, and the results of
+#: :func:`evaluate_results`).
 COMPARISONS = {">=": np.greater_equal, ">": np.greater, "<=": np.less_equal, "<": np.less,
                "outside": None, "not finite": None}
 #: The same relations on plain numbers (a comparison with NaN is False, as in numpy).
@@ -157,7 +168,21 @@ LIMITS: dict[str, Limit] = {limit.key: limit for limit in (
     Limit(256, "non_finite_input", "inputs", "finite", 0.0, "invalid",
           "Input check: a NaN or infinite input has no result (the pure functions give NaN)",
           "an input is not finite", "", "not finite"),
+    Limit(16384, "non_finite_result", "key results (RESULT_FIELDS)",
+          "finite where the inputs are", 0.0, "invalid",
+          "Result check: a NaN or infinite result from finite inputs means the computation left "
+          "the floating-point range (inputs far outside the scales the model describes)",
+          "a result is not finite although the inputs are", "results", "not finite"),
+    Limit(32768, "friction_above_measured", "friction coefficient mu", "<= 5", 5.0, "invalid",
+          "Result check: beyond any skin friction measured; the fingerpad on the textures of "
+          "Thesis Ch 4 and Paper E gave mu = 0.3-1.6, damp skin up to about 1.6, so a "
+          "coefficient above 5 is outside every measurement the model was built on",
+          "friction coefficient above 5: beyond any measured skin friction (0.3-1.6 on the "
+          "textures of Ch 4 and Paper E, damp skin up to about 1.6)",
+          "friction_coefficient", ">"),
 )}
+#: The friction coefficient above which a result is invalid (``friction_above_measured``).
+MEASURED_FRICTION_LIMIT = LIMITS["friction_above_measured"].value
 
 #: Array inputs of the model chains checked element by element by :func:`flag_non_finite`;
 #: each has its own bit (from 2^16 on, in this order) so that the warning names it. Append
@@ -171,12 +196,54 @@ LIMITS.update({f"non_finite_{name}": Limit(
     "Input check: a NaN or infinite input has no result (the pure functions give NaN)",
     f"{name} is not finite", name, "not finite") for i, name in enumerate(CHAIN_INPUTS)})
 
+#: Key result fields checked by :func:`evaluate_results` (``results.ResultMixin`` passes each
+#: one a result has): NaN or infinite where the inputs were finite is invalid, with a bit per
+#: field (from 2^40 on, in this order) so that the warning names it. Append new names at the
+#: end: the bits of the existing ones must not move.
+RESULT_FIELDS = ("friction_coefficient", "friction_force", "contact_ratio", "real_contact_area",
+                 "contact_radius", "indentation", "effective_modulus")
+_FIRST_RESULT_BIT = 40
+LIMITS.update({f"non_finite_result_{name}": Limit(
+    1 << (_FIRST_RESULT_BIT + i), f"non_finite_result_{name}", name,
+    "finite where the inputs are", 0.0, "invalid",
+    "Result check: a NaN or infinite result from finite inputs means the computation left "
+    "the floating-point range (inputs far outside the scales the model describes)",
+    f"{name} is not finite although the inputs are: the inputs are far outside the scales "
+    f"the model describes", name, "not finite") for i, name in enumerate(RESULT_FIELDS)})
+
 INVALID_MASK = sum(lim.bit for lim in LIMITS.values() if lim.severity == "invalid")
 #: The limits :func:`evaluate_limits` tests on its quantities, in table order.
 _TESTED = tuple(lim for lim in LIMITS.values() if lim.comparison != "not finite")
 #: Bits of a non-finite element of each chain input: the generic bit and the named one.
 _NON_FINITE_BITS = {name: LIMITS["non_finite_input"].bit | LIMITS[f"non_finite_{name}"].bit
                     for name in CHAIN_INPUTS}
+#: Bits of a non-finite element of each result field: the generic bit and the named one.
+_NON_FINITE_RESULT_BITS = {
+    name: LIMITS["non_finite_result"].bit | LIMITS[f"non_finite_result_{name}"].bit
+    for name in RESULT_FIELDS}
+#: The limits of the table that :func:`evaluate_results` tests on each result field (those
+#: whose quantity is a result field: the contact ratio, the friction coefficient).
+_RESULT_LIMITS = {name: tuple(lim for lim in _TESTED if lim.argument == name
+                              and not lim.reference) for name in RESULT_FIELDS}
+
+
+def _inside(name: str):
+    """(high, inclusive) of the values of result field ``name`` that violate no result check
+    (above -inf, below ``high``), or None when a limit of the field is not an upper bound."""
+    high, inclusive = math.inf, False
+    for lim in _RESULT_LIMITS[name]:
+        if lim.comparison not in (">", ">="):
+            return None
+        if lim.value < high or (lim.value == high and lim.comparison == ">="):
+            high, inclusive = lim.value, lim.comparison == ">"
+    return high, inclusive
+
+
+#: For the plain-number fast path of :func:`evaluate_results`: per result field, the values
+#: that pass every check.
+_INSIDE = {name: _inside(name) for name in RESULT_FIELDS}
+#: A generic bit left out of the warnings when a named one of its family says it.
+_GENERIC = {"non_finite_input": "non_finite_", "non_finite_result": "non_finite_result_"}
 
 
 def flag(key: str, condition) -> np.ndarray:
@@ -254,7 +321,8 @@ def _combine(shape: tuple, hits: list) -> np.ndarray:
 
     Built compactly: the violations are boolean masks; they are combined in the narrowest
     unsigned type that holds the bits set (uint8 for the limits of bits 1-128, uint16 up to
-    bit 2^15, uint32 for the named non-finite inputs) and widened to int64 once.
+    bit 2^15, uint32 for the named non-finite inputs, uint64 for the named non-finite
+    results) and widened to int64 once.
     """
     if not shape:
         return np.array(sum(bits for bits, where in hits if where), dtype=np.int64)
@@ -262,7 +330,7 @@ def _combine(shape: tuple, hits: list) -> np.ndarray:
         return np.zeros(shape, np.int64)
     high = max(bits for bits, _ in hits)
     acc = np.zeros(shape, np.uint8 if high < 1 << 8 else np.uint16 if high < 1 << 16
-                   else np.uint32)
+                   else np.uint32 if high < 1 << 32 else np.uint64)
     one = acc.dtype.type
     for bits, where in hits:
         if where is True:
@@ -324,7 +392,9 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
         ``tip_radius``, ``ridge_width``, ``asperity_indentation``, ``saddle_depth``,
         ``length_scale`` with ``power_law_range`` as a (low, high) pair, ``normal_load`` with
         ``pull_off_force``, ``hydration`` [AU] with ``hydration_range``,
-        ``summits_in_scan``, ``separation``, ``scan_over_ridge_area``), in SI.
+        ``summits_in_scan``, ``separation``, ``scan_over_ridge_area``,
+        ``friction_coefficient``), in SI. The chains leave the result checks (the friction
+        coefficient, the non-finite results) to :func:`evaluate_results`.
 
     Returns
     -------
@@ -350,6 +420,127 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
         if violated.any():
             hits.append((lim.bit, violated))
     return _combine(broadcast_shape(shapes), hits)
+
+
+def _reduce_is_finite(arr: np.ndarray) -> bool:
+    """True if every element of ``arr`` is finite, by one reduction (no boolean temporary):
+    a finite sum means no NaN or infinity (a sum that overflows says nothing, and the
+    elements are then looked at one by one)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        return math.isfinite(np.add.reduce(arr, axis=None))
+
+
+def _result_hits(name: str, value, input_not_finite):
+    """(bits, where) of every result check that ``value`` (result field ``name``) violates."""
+    if isinstance(value, (float, np.floating)) or np.ndim(value) == 0:
+        v = float(value)
+        if not math.isfinite(v):
+            inputs_bad = input_not_finite()
+            if inputs_bad is None:
+                yield _NON_FINITE_RESULT_BITS[name], True
+            elif not inputs_bad.all():
+                yield _NON_FINITE_RESULT_BITS[name], ~inputs_bad
+            return
+        for lim in _RESULT_LIMITS[name]:
+            if _SCALAR_COMPARISONS[lim.comparison](v, lim.value):
+                yield lim.bit, True
+        return
+    arr = value if isinstance(value, np.ndarray) and value.dtype.kind == "f" else \
+        np.asarray(value, dtype=float)
+    if not arr.size:
+        return
+    finite = None           # None: every element finite
+    if not _reduce_is_finite(arr):
+        finite = np.isfinite(arr)
+        bad = ~finite
+        inputs_bad = input_not_finite()
+        if inputs_bad is not None:
+            bad = bad & ~inputs_bad             # those are flagged as non-finite inputs
+        if bad.any():
+            yield _NON_FINITE_RESULT_BITS[name], bad
+    for lim in _RESULT_LIMITS[name]:
+        compare = COMPARISONS[lim.comparison]
+        if finite is None:
+            extreme = arr.max() if lim.comparison in (">", ">=") else arr.min()
+            if not compare(extreme, lim.value):
+                continue                        # the extreme is inside: no element violates
+            violated = compare(arr, lim.value)
+        else:
+            with np.errstate(invalid="ignore"):
+                violated = compare(arr, lim.value) & finite
+        if violated.any():
+            yield lim.bit, violated
+
+
+def evaluate_results(flags, **fields) -> np.ndarray:
+    """``flags`` with the result checks of :data:`LIMITS` added (an int64 bit mask).
+
+    The checks on a model chain's results, where the result is built (``results.ResultMixin``
+    calls this for every result object, so that each chain gets them in one place):
+
+    * a field of :data:`RESULT_FIELDS` that is NaN or infinite where the inputs were finite
+      (no ``non_finite_input`` bit in ``flags``): ``non_finite_result`` and
+      ``non_finite_result_<field>``, invalid, with the warning ``"<field> is not finite
+      although the inputs are ..."``;
+    * the table's limits on a result field, on its finite elements: a friction coefficient
+      above 5 (``friction_above_measured``: beyond any measured skin friction), a contact
+      ratio at or beyond 1 (``contact_ratio``).
+
+    Vectorised: one reduction per field when every element is finite and inside its limits,
+    element masks only where one is not.
+
+    Parameters
+    ----------
+    flags : array_like of int
+        The validity bit masks the chain computed (:func:`evaluate_limits`).
+    **fields : array_like
+        Result fields by name (names of :data:`RESULT_FIELDS`), each broadcastable with
+        ``flags``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``flags`` itself when no check is violated, else a new int64 array of the broadcast
+        shape of ``flags`` and the fields.
+    """
+    for name, value in fields.items():       # plain numbers inside every check: nothing to add
+        if name not in _INSIDE:
+            unknown = sorted(k for k in fields if k not in _INSIDE)
+            raise TypeError(f"evaluate_results got fields it does not check: "
+                            f"{', '.join(unknown)} (known: {', '.join(RESULT_FIELDS)})")
+        if value is None:
+            continue
+        inside = _INSIDE[name]
+        if inside is None or not (isinstance(value, float) or (
+                value.__class__ is np.ndarray and value.ndim == 0)):
+            break
+        x, (high, inclusive) = float(value), inside
+        if not (-math.inf < x <= high if inclusive else -math.inf < x < high):
+            break
+    else:
+        return flags
+    flags_arr = np.asarray(flags)
+    if flags_arr.dtype != np.int64:
+        flags_arr = flags_arr.astype(np.int64)
+    cache = []
+
+    def input_not_finite():
+        """Where ``flags`` marks a non-finite input (None: nowhere); looked at once, and only
+        when a result is not finite."""
+        if not cache:
+            bad = (flags_arr & LIMITS["non_finite_input"].bit) != 0
+            cache.append(bad if bad.any() else None)
+        return cache[0]
+
+    hits = []
+    for name, value in fields.items():
+        if value is not None:
+            hits.extend(_result_hits(name, value, input_not_finite))
+    if not hits:
+        return flags
+    shape = broadcast_shape([flags_arr.shape] + [np.shape(w) for _, w in hits
+                                                 if w is not True])
+    return np.asarray(flags_arr | _combine(shape, hits))
 
 
 class ChainInputs(dict):
@@ -482,8 +673,13 @@ def describe(flags: int) -> list[str]:
     """
     flags = int(flags)
     hits = [lim for lim in LIMITS.values() if flags & lim.bit]
-    if any(lim.key.startswith("non_finite_") for lim in hits if lim.key != "non_finite_input"):
-        hits = [lim for lim in hits if lim.key != "non_finite_input"]   # the named one says it
+    keys = {lim.key for lim in hits}
+    # a generic bit is left out when a named one of its family says it
+    dropped = {generic for generic, prefix in _GENERIC.items() if generic in keys and any(
+        k.startswith(prefix) and k not in _GENERIC
+        and (generic != "non_finite_input" or not k.startswith("non_finite_result"))
+        for k in keys)}
+    hits = [lim for lim in hits if lim.key not in dropped]
     hits.sort(key=lambda lim: lim.severity != "invalid")
     return [f"{'invalid' if lim.severity == 'invalid' else 'caution'}: {lim.message}"
             for lim in hits]

@@ -9,7 +9,7 @@ import re
 import numpy as np
 
 from ..friction import SHEAR_LAWS
-from ..units import InputError, as_si, parse_range
+from ..units import InputError, as_si, parse_range, parse_values
 
 __all__ = ["TactileParser", "add_calibration", "add_finger", "add_format", "add_law_parameters",
            "axis_values", "integer", "law_parameters", "quantity", "quantity_or_none",
@@ -122,13 +122,10 @@ def axis_values(text: str, flag: str, unit: str, log: bool) -> np.ndarray:
         Log-space a range.
     """
     zero_ok = unit in ("", "N/m", "AU")         # W12 = 0 (cleaned skin), a reading of 0 AU
-    if ":" in text:
-        return parse_range(text, flag, unit, log=True if log else None, min_inclusive=zero_ok)
-    vals = [as_si(v.strip(), flag, unit, min_inclusive=zero_ok)
-            for v in text.split(",") if v.strip()]
-    if not vals:
-        raise InputError(f"{flag} = {text!r} has no values")
-    return np.array(vals, dtype=float)
+    # a range, a list (every element with its unit), or one value: the strict grammar of
+    # the conventions page (units.parse_values)
+    return np.atleast_1d(parse_values(text, flag, unit, log=True if log else None,
+                                      min_inclusive=zero_ok)).astype(float)
 
 
 def add_format(parser, choices=("table", "json")) -> None:

@@ -315,15 +315,17 @@ def run_design(args) -> int:
         grid=args.grid, samples=args.samples, seed=args.seed, top=args.top, finger=args.finger,
         calibration=args.calibration)
     payload = {"designs": [vars(d) for d in designs], "target": target,
+               "note": None if designs else "no valid texture within the bounds reaches the "
+                                            "target; widen the bounds or the tolerance",
                "inputs": {"normal_load": normal_load, "skin": args.skin, "samples": args.samples,
                           "seed": args.seed}}
     if args.format == "json":
         emit_json(payload, args.argv)
-        return 0 if designs else 1
-    if not designs:
+        return 0
+    if not designs:                # the job ran: an empty answer (exit 0, conventions page)
         print("tactile design: no valid texture within the bounds reaches the target; widen the "
               "bounds or the tolerance")
-        return 1
+        return 0
     lo, hi = target if isinstance(target, tuple) else (target - args.tolerance,
                                                        target + args.tolerance)
     print(f"tactile design: {len(designs)} textures for mu in {lo:.3f}-{hi:.3f} at "

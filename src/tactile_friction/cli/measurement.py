@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..units import InputError, as_si
+from ..units import InputError, as_si, parse_list
 from ._args import add_format, integer
 from ._output import (
     check_output,
@@ -49,11 +49,19 @@ def reader_options(args):
         units["time"] = args.time_unit
     if args.position_unit:
         units["position"] = args.position_unit
+    if args.delimiter is not None and not args.delimiter:
+        raise InputError("--delimiter is empty: give the column separator (, ; or a tab), or "
+                         "leave it out to detect it")
+    fill = float(as_si(args.fill_gaps, "--fill-gaps", "", minimum=0.0, maximum=1000.0,
+                       min_inclusive=True))
     return ReaderOptions(delimiter=args.delimiter, time_column=args.time_column,
                          fx_column=args.fx_column, fy_column=args.fy_column,
                          fz_column=args.fz_column,
                          position_column=args.position_column or "auto", units=units,
-                         allow_gaps=args.allow_gaps, allow_saturation=args.allow_saturation)
+                         allow_gaps=args.allow_gaps, allow_saturation=args.allow_saturation,
+                         normal_force_sign=args.normal_force_sign, tare=args.tare,
+                         skip_bad_rows=args.skip_bad_rows, fill_gaps=fill,
+                         decimal=args.decimal)
 
 
 def analysis_options(args):
@@ -145,11 +153,10 @@ def run_analyze(args) -> int:
         recordings.append(rec)
         an = strokes_in_direction(analyze_recording(rec, aopts), args.direction)
         analyses.append(an)
-    if errors:
-        for e in errors:
-            print(f"tactile: error: {e}", file=stderr())
-        print(f"tactile: error: {len(errors)} of {len(args.files)} file(s) could not be read; "
-              "nothing was written", file=stderr())
+    if errors:                            # one line (conventions page), every file named
+        more = f"; {len(errors) - 1} more: " + "; ".join(errors[1:]) if len(errors) > 1 else ""
+        print(f"tactile: error: {errors[0]}{more} ({len(errors)} of {len(args.files)} file(s) "
+              "could not be read; nothing was written)", file=stderr())
         return 2
     repeats = None
     per_file = [a.friction_coefficient for a in analyses if np.isfinite(a.friction_coefficient)]
@@ -214,7 +221,7 @@ def _list_or_file(text, name, unit, column):
 
         values, _ = read_columns(p, {column: (column, unit)})
         return values[column]
-    return np.array([as_si(v.strip(), name, unit) for v in text.split(",") if v.strip()])
+    return np.atleast_1d(parse_list(text, name, unit))
 
 
 def run_finger_profile(args) -> int:
@@ -423,10 +430,32 @@ def add_reader_options(parser) -> None:
     parser.add_argument("--fz-column", default="Fz")
     parser.add_argument("--position-column", help="optional position column (default: 'position' "
                                                       "if present)")
-    parser.add_argument("--force-unit", help="unit of force columns without one in the header (mN)")
-    parser.add_argument("--time-unit", help="unit of a time column without one (ms)")
-    parser.add_argument("--position-unit", help="unit of a position column without one (mm)")
-    parser.add_argument("--allow-gaps", action="store_true", help="warn about gaps instead of failing")
+    parser.add_argument("--force-unit", help="unit of the force columns, e.g. mN (takes "
+                                             "precedence over the header's, with a warning "
+                                             "where they differ)")
+    parser.add_argument("--time-unit", help="unit of the time column, e.g. ms (takes precedence "
+                                            "over the header's)")
+    parser.add_argument("--position-unit", help="unit of the position column, e.g. mm")
+    parser.add_argument("--allow-gaps", action="store_true",
+                        help="read gaps longer than --fill-gaps as they are, with a warning, "
+                             "instead of failing")
+    parser.add_argument("--fill-gaps", default="5", metavar="N",
+                        help="fill gaps of up to N sampling periods (dropped samples) by linear "
+                             "interpolation, with a warning (default 5; 0 fills none)")
+    parser.add_argument("--normal-force-sign", choices=("auto", "positive", "negative"),
+                        default="auto",
+                        help="sign of Fz under load: negative flips it (a compression-negative "
+                             "sensor); auto flips it, with a warning, when the loaded part is "
+                             "negative (default auto)")
+    parser.add_argument("--tare", action="store_true",
+                        help="subtract the unloaded reading of Fx, Fy, Fz (the finger off the "
+                             "sensor at the start or end of the recording)")
+    parser.add_argument("--skip-bad-rows", action="store_true",
+                        help="leave out rows with an empty or non-numeric cell or cells beyond "
+                             "the header, with a warning counting them")
+    parser.add_argument("--decimal", choices=(".", ","),
+                        help="decimal mark (default: a decimal comma is detected with ';' or "
+                             "tab separators)")
     parser.add_argument("--allow-saturation", action="store_true",
                         help="warn about saturated samples instead of failing")
 

@@ -1,0 +1,235 @@
+"""Results that are not finite, or absurd, are never valid (issue 16 item 4).
+
+The result checks of ``validity.evaluate_results``, which every result object runs on
+construction (``results.ResultMixin``): a key result that is NaN or infinite where the inputs
+were finite, a friction coefficient above 5 (beyond any measured skin friction) and a contact
+ratio at or beyond 1 are flagged invalid with the reason; JSON output stays standard.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import io
+import json
+import math
+
+import numpy as np
+import pytest
+
+import tactile_friction as tf
+from tactile_friction.cli import main
+from tactile_friction.models.ball_on_texture import ball_on_texture
+from tactile_friction.models.finger_on_texture import FingerTextureResult, finger_on_texture
+from tactile_friction.models.probe_on_skin import probe_on_forearm
+from tactile_friction.validity import (
+    CHAIN_INPUTS,
+    INVALID_MASK,
+    LIMITS,
+    MEASURED_FRICTION_LIMIT,
+    RESULT_FIELDS,
+    describe,
+    evaluate_limits,
+    evaluate_results,
+    is_valid,
+)
+
+NOT_FINITE = LIMITS["non_finite_result"].bit
+MU_HIGH = LIMITS["friction_above_measured"].bit
+RATIO = LIMITS["contact_ratio"].bit
+INPUT = LIMITS["non_finite_input"].bit
+
+
+def _named(field: str) -> int:
+    return LIMITS[f"non_finite_result_{field}"].bit
+
+
+def _no_constant(text: str):
+    raise ValueError(f"not standard JSON: {text}")
+
+
+def _cli_json(argv):
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), \
+            np.errstate(all="ignore"):
+        status = main(argv)
+    assert status == 0, err.getvalue()
+    return json.loads(out.getvalue(), parse_constant=_no_constant)
+
+
+# -- the table --------------------------------------------------------------------------------
+
+def test_new_bits_are_data_and_leave_the_old_ones_alone():
+    assert NOT_FINITE == 1 << 14 and MU_HIGH == 1 << 15
+    assert RATIO == 1 and INPUT == 256 and LIMITS["hydration_outside_data"].bit == 512
+    assert [LIMITS[f"non_finite_{n}"].bit for n in CHAIN_INPUTS] == [
+        1 << (16 + i) for i in range(len(CHAIN_INPUTS))]
+    assert [_named(n) for n in RESULT_FIELDS] == [1 << (40 + i) for i in range(len(RESULT_FIELDS))]
+    bits = [lim.bit for lim in LIMITS.values()]
+    assert len(set(bits)) == len(bits) and max(bits) < 1 << 63
+    for key in ["non_finite_result", "friction_above_measured"] + [
+            f"non_finite_result_{n}" for n in RESULT_FIELDS]:
+        assert LIMITS[key].severity == "invalid" and LIMITS[key].bit & INVALID_MASK
+        assert LIMITS[key].source
+    assert MEASURED_FRICTION_LIMIT == 5.0
+    lim = LIMITS["friction_above_measured"]
+    assert "0.3-1.6" in lim.message and "Paper E" in lim.message and "5" in lim.message
+
+
+def test_the_friction_limit_is_a_table_row_evaluate_limits_knows():
+    flags = evaluate_limits(friction_coefficient=np.array([1.6, 5.0, 5.1, np.nan]))
+    assert list(flags) == [0, 0, MU_HIGH, 0]
+
+
+# -- evaluate_results ---------------------------------------------------------------------------
+
+def test_mu_above_five_is_flagged_and_1_6_is_not():
+    assert evaluate_results(np.int64(0), friction_coefficient=1.6) == 0
+    assert evaluate_results(np.int64(0), friction_coefficient=5.0) == 0
+    assert evaluate_results(np.int64(0), friction_coefficient=5.1) == MU_HIGH
+    flags = evaluate_results(np.zeros(3, np.int64), friction_coefficient=[1.6, 5.1, 0.3])
+    assert flags.dtype == np.int64 and list(flags) == [0, MU_HIGH, 0]
+    assert describe(MU_HIGH) == [
+        "invalid: " + LIMITS["friction_above_measured"].message]
+    assert "beyond any measured skin friction" in describe(MU_HIGH)[0]
+
+
+def test_contact_ratio_at_or_beyond_one_is_flagged():
+    flags = evaluate_results(np.zeros(4, np.int64), contact_ratio=[0.5, 0.999, 1.0, 3.0])
+    assert list(flags) == [0, 0, RATIO, RATIO]
+    assert evaluate_results(np.int64(0), contact_ratio=1.0) == RATIO
+    assert "contact ratio" in describe(RATIO)[0]
+
+
+def test_nan_and_inf_result_elements_are_flagged_per_element_with_the_field_named():
+    mu = np.array([0.4, np.nan, np.inf, -np.inf, 0.5])
+    flags = evaluate_results(np.zeros(5, np.int64), friction_coefficient=mu)
+    bits = NOT_FINITE | _named("friction_coefficient")
+    assert list(flags) == [0, bits, bits, bits, 0]
+    assert list(is_valid(flags)) == [True, False, False, False, True]
+    assert describe(flags[1]) == [
+        "invalid: " + LIMITS["non_finite_result_friction_coefficient"].message]
+    assert describe(flags[1])[0].startswith("invalid: friction_coefficient is not finite")
+
+
+def test_non_finite_results_of_non_finite_inputs_keep_the_input_reason_only():
+    flags = np.array([0, INPUT | LIMITS["non_finite_normal_load"].bit, 0], np.int64)
+    out = evaluate_results(flags, friction_coefficient=[np.nan, np.nan, 0.4])
+    assert out[0] == NOT_FINITE | _named("friction_coefficient")
+    assert out[1] == flags[1] and out[2] == 0
+    assert describe(out[1]) == ["invalid: normal_load is not finite"]
+
+
+def test_evaluate_results_scalars_2d_and_no_copy_when_clean():
+    clean = np.zeros((2, 3), np.int64)
+    assert evaluate_results(clean, friction_coefficient=np.full((2, 3), 0.4)) is clean
+    assert evaluate_results(np.int64(0), friction_coefficient=np.nan) == (
+        NOT_FINITE | _named("friction_coefficient"))
+    mu = np.full((2, 3), 0.4)
+    mu[1, 2] = 7.0
+    mu[0, 0] = np.nan
+    out = evaluate_results(clean, friction_coefficient=mu, contact_ratio=np.full((2, 3), 0.1))
+    assert out.shape == (2, 3) and out[1, 2] == MU_HIGH
+    assert out[0, 0] == NOT_FINITE | _named("friction_coefficient")
+    assert np.count_nonzero(out) == 2
+    huge = np.full(4, 1e308)            # its sum overflows; every element is finite
+    assert not np.any(evaluate_results(np.zeros(4, np.int64), friction_force=huge))
+    empty = np.zeros(0, np.int64)
+    assert evaluate_results(empty, friction_coefficient=np.zeros(0)) is empty
+    with pytest.raises(TypeError, match="friction"):
+        evaluate_results(0, friction=1.0)
+
+
+def test_describe_names_several_fields_and_drops_the_generic_bit():
+    flags = NOT_FINITE | _named("friction_coefficient") | _named("contact_ratio")
+    reasons = describe(flags)
+    assert len(reasons) == 2 and all(r.startswith("invalid:") for r in reasons)
+    assert any("friction_coefficient" in r for r in reasons)
+    assert any("contact_ratio" in r for r in reasons)
+    assert describe(NOT_FINITE) == ["invalid: " + LIMITS["non_finite_result"].message]
+
+
+# -- every result gets them where it is built ----------------------------------------------------
+
+def test_predict_at_1e_310_newton_is_invalid_with_the_reason():
+    res = tf.predict(texture="R5-L50", normal_load=1e-310)
+    assert res.friction_coefficient > 5 and not res.valid
+    assert any("friction coefficient above 5" in w for w in res.warnings)
+
+
+def test_cli_predict_at_1e_310_newton_is_invalid_in_json():
+    d = _cli_json(["predict", "--texture", "R5-L50", "--load=1e-310N", "--format", "json"])
+    assert d["valid"] is False
+    assert any("beyond any measured skin friction" in w for w in d["warnings"])
+
+
+def test_probe_at_1e_320_newton_is_invalid_and_json_has_null_not_infinity():
+    with np.errstate(all="ignore"):
+        res = probe_on_forearm(5e-3, [1e-320, 1e-315, 0.5], shear_strength=1e4, laws="thesis")
+    assert not np.any(res.valid[:2])
+    d = _cli_json(["probe", "--probe-radius", "5mm", "--load-range", "1e-320N:1e-310N:3",
+                   "--laws", "thesis", "--format", "json"])
+    assert d["valid"] == [False, False, False]
+    mu = d["friction_coefficient"]
+    assert mu[0] is None and mu[1] is None           # inf: null with the reason
+    assert any("friction_coefficient is not finite" in w for w in d["warnings"][0])
+    assert any("above 5" in w for w in d["warnings"][2])
+
+
+def test_array_inputs_flag_elements_not_the_others():
+    f = np.array([1.0, 1e-310, np.nan, 0.5])
+    with np.errstate(all="ignore"):
+        res = finger_on_texture(5e-6, 50e-6, f, shear_strength=1e6)
+    valid = np.asarray(res.valid)
+    assert list(valid) == [True, False, False, True]
+    assert res.validity_flags[1] & MU_HIGH
+    assert res.validity_flags[2] & INPUT and not res.validity_flags[2] & NOT_FINITE
+    assert not res.validity_flags[0] & (MU_HIGH | NOT_FINITE)
+    assert res.validity_flags.dtype == np.int64
+
+
+def test_a_normal_case_is_still_valid_and_unchanged():
+    res = tf.predict(texture="R5-L50", normal_load=1.0)
+    assert res.valid and 0.3 < res.friction_coefficient < 1.6
+    assert not res.validity_flags & (NOT_FINITE | MU_HIGH | RATIO)
+    with np.errstate(all="ignore"):
+        ball = ball_on_texture(5e-6, 50e-6)
+        probe = probe_on_forearm(5e-3, [0.1, 0.5], shear_strength=1e4)
+    assert ball.valid and not np.any(np.asarray(probe.validity_flags) & (NOT_FINITE | MU_HIGH))
+
+
+def test_constructing_a_result_adds_the_checks_and_replace_keeps_them():
+    res = tf.predict(texture="R5-L50", normal_load=np.array([1.0, 0.5]))
+    bad = dataclasses.replace(res, friction_coefficient=np.array([np.inf, 6.0]))
+    assert isinstance(bad, FingerTextureResult)
+    assert bad.validity_flags[0] & NOT_FINITE and bad.validity_flags[1] & MU_HIGH
+    assert list(np.asarray(bad.valid)) == [False, False]
+    again = dataclasses.replace(bad)
+    np.testing.assert_array_equal(again.validity_flags, bad.validity_flags)
+    d = bad.to_dict()
+    text = json.dumps(d, allow_nan=False)         # standard JSON: inf is null
+    assert json.loads(text)["friction_coefficient"] == [None, 6.0]
+
+
+def test_skin_contact_results_are_checked_too():
+    from tactile_friction.skin import skin_preset
+
+    res = skin_preset("forearm-dry").contact(10e-3, np.array([0.01, 0.02]))
+    assert np.all(res.valid) and not np.any(res.validity_flags & NOT_FINITE)
+    bad = dataclasses.replace(res, effective_modulus=np.array([np.nan, 1e5]))
+    assert bad.validity_flags[0] == res.validity_flags[0] | NOT_FINITE | _named(
+        "effective_modulus")
+    assert bad.validity_flags[1] == res.validity_flags[1]
+    assert not is_valid(bad.validity_flags[0]) and is_valid(bad.validity_flags[1])
+
+
+@pytest.mark.parametrize("load", [1e-310, 1e-320, 5e-324, 1e-300, 1e-30, 1e3, 1e30, 1e300])
+def test_no_valid_prediction_is_absurd_at_any_load(load):
+    with np.errstate(all="ignore"):
+        try:
+            res = tf.predict(texture="R5-L50", normal_load=load)
+        except tf.InputError:
+            return
+    if res.valid:
+        assert math.isfinite(res.friction_coefficient) and res.friction_coefficient <= 5
+        assert res.contact_ratio < 1
