@@ -142,6 +142,25 @@ def _sweep_axes(args, surface: bool = False) -> tuple[dict, dict]:
 INLINE_POINTS = 100_000
 
 
+def _sweep_extras(args, ds, dims) -> list[str]:
+    """``--csv`` and ``--plot`` of a sweep (in memory or read back from its file): the files
+    written."""
+    from ..sweep import plot_sweep
+
+    written = []
+    if args.csv:
+        write_file(args.csv, provenance_comment(args.argv)
+                   + ds.to_dataframe().reset_index().to_csv(index=False))
+        written.append(str(args.csv))
+    if args.plot and len(dims) >= 2:
+        x, y = (args.plot_axes.split(",") if args.plot_axes else (dims[1], dims[0]))
+        write_file(args.plot, plot_sweep(ds, x.strip(), y.strip()))
+        written.append(str(args.plot))
+    elif args.plot:
+        print("tactile: note: a heatmap needs two swept axes; no plot written", file=stderr())
+    return written
+
+
 def sweep_points(args) -> int:
     """The number of grid points of a parsed ``tactile sweep`` (before evaluating it).
 
@@ -163,7 +182,7 @@ def _sweep_inline(args, axes: dict, fixed: dict, options: dict) -> int:
     file."""
     import math
 
-    from ..sweep import plot_sweep, sweep
+    from ..sweep import sweep
 
     points = math.prod(len(v) for v in axes.values()) if axes else 1
     if points > INLINE_POINTS:
@@ -171,17 +190,7 @@ def _sweep_inline(args, axes: dict, fixed: dict, options: dict) -> int:
                          "without a file: give --output FILE.nc")
     ds = sweep(axes, fixed, **options)
     dims = [d for d in ds.sizes if ds.sizes[d] > 1]
-    written = []
-    if args.csv:
-        write_file(args.csv, provenance_comment(args.argv)
-                   + ds.to_dataframe().reset_index().to_csv(index=False))
-        written.append(str(args.csv))
-    if args.plot and len(dims) >= 2:
-        x, y = (args.plot_axes.split(",") if args.plot_axes else (dims[1], dims[0]))
-        write_file(args.plot, plot_sweep(ds, x.strip(), y.strip()))
-        written.append(str(args.plot))
-    elif args.plot:
-        print("tactile: note: a heatmap needs two swept axes; no plot written", file=stderr())
+    written = _sweep_extras(args, ds, dims)
     valid = ds["valid"].values.astype(bool)
     mu = ds["friction_coefficient"].values
     payload = {"points": int(ds["valid"].size), "valid_points": int(valid.sum()),
@@ -221,7 +230,7 @@ def run_sweep(args) -> int:
         The parsed arguments, with ``argv`` (the command line after ``tactile``).
     """
     from ..fileio import atomic_path
-    from ..sweep import plot_sweep, write_sweep
+    from ..sweep import write_sweep
     from .surface import summits_from_args
 
     if args.workers is not None and args.workers < 1:
@@ -251,16 +260,7 @@ def run_sweep(args) -> int:
         import xarray as xr
 
         with xr.open_dataset(out, engine="h5netcdf") as ds:
-            if args.csv:
-                write_file(args.csv, provenance_comment(args.argv)
-                           + ds.to_dataframe().reset_index().to_csv(index=False))
-                written.append(str(args.csv))
-            if args.plot and len(dims) >= 2:
-                x, y = (args.plot_axes.split(",") if args.plot_axes else (dims[1], dims[0]))
-                write_file(args.plot, plot_sweep(ds, x.strip(), y.strip()))
-                written.append(str(args.plot))
-    if args.plot and len(dims) < 2:
-        print("tactile: note: a heatmap needs two swept axes; no plot written", file=stderr())
+            written += _sweep_extras(args, ds, dims)
     points, valid = summary["points"], summary["valid_points"]
     payload = {"output": str(out), "points": points, "valid_points": valid,
                "dimensions": sizes, "written": written,
