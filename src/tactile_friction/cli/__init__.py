@@ -14,6 +14,7 @@ import argparse
 import errno
 import os
 import sys
+import warnings
 from collections.abc import Sequence
 
 import numpy as np
@@ -112,7 +113,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     use_agg_backend()
     policy = output_policy(args)
     try:
-        with np.errstate(all="ignore"):     # non-finite results are flagged, not warned about
+        # non-finite results are flagged in the output, not warned about on stderr
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
             return int(args.run(args))
     except InputError as exc:
         return _error(str(exc), 2)
