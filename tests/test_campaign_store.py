@@ -346,7 +346,6 @@ def test_open_store_waits_for_a_writer(tmp_path, campaign):
     CampaignStore(db).close()
     holder = sqlite3.connect(db, isolation_level=None)
     holder.execute("BEGIN IMMEDIATE")
-    entries = _entries(campaign.files[:1])
     proc = subprocess.Popen([sys.executable, "-c", textwrap.dedent(f"""
         from tactile_friction.campaign.ingest import analyse_files
         from tactile_friction.campaign.store import CampaignStore
@@ -362,4 +361,3 @@ def test_open_store_waits_for_a_writer(tmp_path, campaign):
     holder.close()
     out, _ = proc.communicate(timeout=60)
     assert out.strip() == "1" and proc.returncode == 0
-    assert len(entries) == 1

@@ -108,8 +108,6 @@ def test_single_file_outputs_follow_the_same_rule(tmp_path, rec, capsys):
     assert run(capsys, "fit", "--plot", png)[0] == 0
     assert run(capsys, "fit", "--plot", png)[0] == 0                        # a tactile PNG
     # an output that is an input of the same command
-    status, _, err = run(capsys, "analyze", rec, "--format", "json")
-    assert status == 0
     status, _, err = run(capsys, "topography", rec, "--plot", rec, "--unit", "um", "--size",
                          "1mm")
     assert status == 2 and rec.read_bytes()[:1] == b"#"

@@ -616,8 +616,6 @@ def add_parsers(sub) -> None:
                          "residual in measured SDs")
     rp.add_argument("--output", metavar="DIR",
                     help="write groups.csv, report.json, report.html and plots (one set)")
-    rp.add_argument("--overwrite", action="store_true",
-                    help="replace an --output folder tactile did not write")
     add_format(rp)
     rp.set_defaults(run=run_campaign_report)
 
@@ -635,8 +633,6 @@ def add_parsers(sub) -> None:
                          "factor with two or more levels)")
     _add_select(va)
     va.add_argument("--output", metavar="DIR", help="write variation.json and the plots")
-    va.add_argument("--overwrite", action="store_true",
-                    help="replace an --output folder tactile did not write")
     add_format(va)
     va.set_defaults(run=run_campaign_variation)
 
@@ -646,7 +642,5 @@ def add_parsers(sub) -> None:
                               "parquet\n  tactile campaign export lab.db --output strokes.csv")
     ex.add_argument("store", metavar="DB")
     ex.add_argument("--output", required=True, metavar="FILE.parquet|FILE.csv")
-    ex.add_argument("--overwrite", action="store_true",
-                    help="replace an existing file tactile did not write")
     add_format(ex)
     ex.set_defaults(run=run_campaign_export)
