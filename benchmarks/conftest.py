@@ -17,7 +17,10 @@ def pytest_terminal_summary(terminalreporter):
     tr = terminalreporter
     tr.write_sep("=", "tactile-friction throughput (targets are in docs/performance.md)")
     for name, info in RESULTS.items():
-        line = f"{name}: {info['points_per_second']:.3g} points/s"
+        if "seconds" in info:                   # a job timed whole (start-up), not a rate
+            line = f"{name}: {info['seconds'] * 1e3:.0f} ms"
+        else:
+            line = f"{name}: {info['points_per_second']:.3g} points/s"
         if "ratio" in info:
             line += f"; {info['ratio']:.3g}x {info['baseline']}"
         if "target" in info:

@@ -7,8 +7,13 @@ other); fixtures stay in ``conftest.py``.
 
 from __future__ import annotations
 
+import contextlib
+import io
+import os
 import subprocess
 import sys
+import traceback
+import warnings
 
 import numpy as np
 
@@ -68,17 +73,107 @@ JSON_KEYS = {"friction_coefficient", "adhesion_friction_coefficient",
              "apparent_load", "valid", "warnings", "inputs"}
 
 
-def run_cli(*args, cwd=None, timeout=180):
-    """Run the ``tactile`` command line in a subprocess (``python -m tactile_friction.cli``).
+#: The warnings filters of a fresh interpreter (no ``-W``, no ``PYTHONWARNINGS``, not ``-X dev``),
+#: most recent first as in ``warnings.filters``: what ``python -m tactile_friction.cli`` starts
+#: with, instead of the filters pytest runs the tests under.
+_PROCESS_WARNING_FILTERS = (
+    ("default", DeprecationWarning, "__main__"),
+    ("ignore", DeprecationWarning, ""),
+    ("ignore", PendingDeprecationWarning, ""),
+    ("ignore", ImportWarning, ""),
+    ("ignore", ResourceWarning, ""),
+)
+
+
+def _exit_status(code) -> tuple[int, str]:
+    """The exit status, and what is printed on stderr, when a process ends with
+    ``sys.exit(code)`` (``None`` 0, an integer itself modulo 256, anything else printed and 1)."""
+    if code is None:
+        return 0, ""
+    if isinstance(code, int):
+        return code & 0xFF, ""
+    return 1, f"{code}\n"
+
+
+def run_cli(*args, cwd=None, input=None, timeout=None):  # noqa: A002 - subprocess.run's name
+    """Run the ``tactile`` command line in this process: ``tactile_friction.cli.main(args)``
+    with its standard streams captured, as ``python -m tactile_friction.cli`` would run it.
+
+    Returns a :class:`subprocess.CompletedProcess` (``args``, ``returncode``, ``stdout``,
+    ``stderr``) like :func:`run_cli_process`. What the process would do is reproduced here, so
+    no test has to: ``print()`` and the command's :func:`~tactile_friction.cli._output.stdout`
+    and ``stderr()`` streams are both captured; stdin reads ``input`` (or nothing, as from
+    ``/dev/null``); Python warnings are shown on stderr under the filters of a fresh
+    interpreter (not pytest's); an exception escaping ``main`` is a traceback on stderr and
+    status 1, a ``SystemExit`` its status, as the interpreter makes them. ``main`` itself picks
+    the Agg backend, sets numpy's error state and the warnings it ignores, and resets the
+    output policy. Tests of the process boundary (signals, pipes, interpreter exit statuses,
+    imports at start-up, environment, memory limits, concurrent processes) use
+    :func:`run_cli_process`.
 
     Parameters
     ----------
-    *args : str
+    *args : str or os.PathLike
+        Command-line arguments.
+    cwd : path, optional
+        Working directory during the call (restored afterwards).
+    input : str, optional
+        Text on stdin.
+    timeout : float, optional
+        Accepted for the signature of :func:`run_cli_process`; not enforced in process.
+    """
+    from tactile_friction import cli
+    from tactile_friction.cli import _output
+
+    argv = [os.fspath(a) for a in args]
+    out, err = io.StringIO(), io.StringIO()
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        err.write(warnings.formatwarning(message, category, filename, lineno, line))
+
+    here = os.getcwd()
+    stdin = sys.stdin
+    try:
+        if cwd is not None:
+            os.chdir(cwd)
+        sys.stdin = io.StringIO(input or "")
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), \
+                _output.captured_streams(out, err), warnings.catch_warnings():
+            warnings.resetwarnings()
+            for action, category, module in reversed(_PROCESS_WARNING_FILTERS):
+                warnings.filterwarnings(action, category=category, module=module)
+            warnings.showwarning = show
+            try:
+                status, note = _exit_status(cli.main(argv))
+            except SystemExit as exc:
+                status, note = _exit_status(exc.code)
+            except Exception:               # noqa: BLE001 - the interpreter's traceback
+                status, note = 1, traceback.format_exc()
+            err.write(note)
+    finally:
+        sys.stdin = stdin
+        os.chdir(here)
+    return subprocess.CompletedProcess(["tactile", *argv], status, out.getvalue(),
+                                       err.getvalue())
+
+
+def run_cli_process(*args, cwd=None, input=None, timeout=180, env=None):  # noqa: A002
+    """Run the ``tactile`` command line in a subprocess (``python -m tactile_friction.cli``),
+    for tests of the process boundary (see :func:`run_cli`).
+
+    Parameters
+    ----------
+    *args : str or os.PathLike
         Command-line arguments.
     cwd : path, optional
         Working directory.
+    input : str, optional
+        Text on stdin.
     timeout : float
         Seconds before the subprocess is killed.
+    env : mapping, optional
+        The environment (the current one by default).
     """
     return subprocess.run([sys.executable, "-m", "tactile_friction.cli", *args],
-                          capture_output=True, text=True, timeout=timeout, cwd=cwd)
+                          capture_output=True, text=True, timeout=timeout, cwd=cwd,
+                          input=input, env=env)

@@ -50,7 +50,8 @@ def test_skin_conditions_set_work_of_adhesion():
     ({"tip_radius": 5e-6, "spacing": 50e-6, "normal_load": 0.0}, "normal_load = 0"),
     ({"texture": "R1-L1"}, "texture = 'R1-L1' is unknown"),
     ({"texture": "R5-L20", "finger": "thumb"}, "finger = 'thumb' is unknown"),
-    ({"texture": "R5-L20", "shear_law": "pressure", "viscosity": 1.0}, "unknown: viscosity"),
+    ({"texture": "R5-L20", "shear_law": "pressure", "viscosity": 1.0},
+         "unexpected keyword argument .viscosity.: not a parameter of shear_law .pressure."),
     ({"texture": "R5-L20", "loss_fraction": 2.0}, "loss_fraction = 2"),
 ])
 def test_predict_errors(kwargs, fragment):

@@ -1,4 +1,5 @@
-"""The command line in a subprocess: outputs, JSON keys, exit status and errors."""
+"""The command line (run in process, as ``tactile`` would run it): outputs, JSON keys, exit status
+and errors."""
 
 import json
 

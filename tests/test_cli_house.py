@@ -17,12 +17,20 @@ from tactile_friction.measurement import MeasurementFileError
 from tactile_friction.measurement.io import parse_header_cell, read_columns
 
 from .reference import run_cli as run
+from .reference import run_cli_process
 
 
 def test_python_dash_m_package_runs_the_command_line():
     out = subprocess.run([sys.executable, "-m", "tactile_friction", "--version"],
                          capture_output=True, text=True, timeout=60)
     assert out.returncode == 0 and out.stdout.strip() == f"tactile {tf.__version__}"
+    # ``python -m tactile_friction.cli`` too, its status through sys.exit, and the same
+    # status and streams as the in-process run the other CLI tests use
+    for args in (("--version",), ("predict", "--texture", "R9")):
+        real, here = run_cli_process(*args), run(*args)
+        assert (real.returncode, real.stdout, real.stderr) == (
+            here.returncode, here.stdout, here.stderr), args
+    assert real.returncode == 2 and real.stderr.startswith("tactile: error: ")
 
 
 def test_every_command_returns_its_status_from_a_run_function():

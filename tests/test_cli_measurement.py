@@ -1,4 +1,4 @@
-"""analyze, finger-profile, indentation and simulate on the command line (in a subprocess)."""
+"""analyze, finger-profile, indentation and simulate on the command line."""
 
 import csv
 import json

@@ -215,3 +215,230 @@ def test_sweep_on_a_distributed_scheduler_by_address():
         remote = sweep(axes, {"normal_load": 1.0}, scheduler=cluster.scheduler_address,
                        chunk_points=2)
     np.testing.assert_array_equal(local["friction_coefficient"], remote["friction_coefficient"])
+
+
+# -- issue 14: bounds and their flags in design, units and ill-determined parameters in fit,
+# -- help that teaches, and sweep tables and heatmaps in the units typed
+
+
+def test_design_at_a_bound_is_flagged_as_data():
+    from tactile_friction.design import search_designs
+
+    first = search_designs(0.45, grid=12, samples=5)
+    assert first.bounds == {"tip_radius": (1e-6, 20e-6), "spacing": (10e-6, 300e-6),
+                            "asperity_height": (10e-6, 30e-6)}
+    high = first.highest             # the highest mu of a valid texture within the bounds
+    assert high["at_bounds"] == {"spacing": "lower"}    # smaller spacing, more asperities
+    # a target only that texture reaches: every candidate sits at the lower spacing bound
+    mu = high["friction_coefficient"]
+    s = search_designs((mu * 0.999, mu * 1.001), grid=12, samples=5)
+    assert s.designs and s.all_at_bound and s.outside_reach is None
+    for d in s.designs:
+        assert d.at_bounds == {"spacing": "lower"} and d.spacing == pytest.approx(10e-6)
+        assert d.near_bounds["spacing"] == "lower"
+    assert s.region_at_bounds["spacing"] == ("lower",)
+    # a candidate inside the bounds carries no flag
+    inner = [d for d in search_designs(0.45, tolerance=0.03, samples=5).designs
+             if 1e-6 < d.tip_radius < 20e-6 and 10e-6 < d.spacing < 300e-6]
+    assert inner and all(d.at_bounds == {} for d in inner)
+    # targets outside what the bounds reach, and on which side
+    assert search_designs(5.0, grid=12, samples=5).outside_reach == "above"
+    low = search_designs(0.2, grid=12, samples=5)
+    assert low.designs == [] and low.outside_reach == "below"
+    assert low.lowest["friction_coefficient"] > 0.25
+
+
+def test_cli_design_prints_bounds_and_the_reason_of_a_bound():
+    from tactile_friction.design import search_designs
+
+    mu = search_designs(0.45, grid=12, samples=5).highest["friction_coefficient"]
+    lo, hi = f"{mu * 0.999:.6f}", f"{mu * 1.001:.6f}"
+    d = json.loads(run("design", "--target-range", f"{lo}:{hi}", "--grid", "12", "--samples",
+                       "5", "--format", "json").stdout)
+    bounds = d["search"]["bounds"]
+    assert bounds["tip_radius"]["text"] == "tip radius 1 um - 20 um"
+    assert bounds["spacing"]["text"] == "spacing 10 um - 300 um"
+    assert bounds["spacing"] | {"min": 10e-6, "max": 300e-6, "option": "--spacing"} == \
+        bounds["spacing"]
+    assert bounds["asperity_height"]["searched"] is False
+    assert d["search"]["all_candidates_at_bound"] is True
+    for c in d["designs"]:
+        assert c["at_bounds"] == {"spacing": "lower"} and c["at_search_bound"] is True
+        assert c["bound_notes"] == ["at the lower search bound of spacing (10 um): widen "
+                                    "--spacing to look further (e.g. --spacing 5um:300um)"]
+    assert any("sit" in n and "at a search bound" in n for n in d["notes"])
+    table = run("design", "--target-range", f"{lo}:{hi}", "--grid", "12", "--samples", "5")
+    assert table.returncode == 0
+    text = " ".join(table.stdout.split())
+    assert "tip radius 1 um - 20 um, spacing 10 um - 300 um" in text
+    assert "asperity height 10 um - 30 um" in text
+    assert "spacing min" in text and "at a search bound" in text
+    assert "at the lower search bound of spacing (10 um): widen --spacing" in text
+    # a target above what the bounds reach: the reason, and which bound to widen (exit 0)
+    out = run("design", "--target", "5", "--grid", "12", "--samples", "5", "--format", "json")
+    e = json.loads(out.stdout)
+    assert out.returncode == 0 and e["designs"] == []
+    assert e["search"]["target_outside_reach"] == "above"
+    assert "above what the search bounds reach" in e["note"] and "--spacing" in e["note"]
+    bad = run("design", "--target", "0,5")
+    assert bad.returncode == 2 and "--target" in bad.stderr
+
+
+def _ill_determined_csv(path):
+    """Twelve points of tau = tau0 + alpha p with tau0 (100 Pa) far below what 2% noise lets
+    the fit resolve: the pressure law wins, its tau0 ill-determined."""
+    r = np.repeat([2e-6, 5e-6, 10e-6], 4)
+    lam = np.tile([20e-6, 50e-6, 100e-6, 150e-6], 3)
+    f = np.where(np.arange(12) % 2, 2.0, 1.0)
+    mu = finger_on_texture(r, lam, f, work_of_adhesion=0.02, loss_fraction=0.55,
+                           shear_law=PressureDependentShear(100.0, 0.3)).friction_coefficient
+    mu = mu * (1 + 0.02 * np.random.default_rng(1).standard_normal(mu.size))
+    rows = [f"{a * 1e6:g},{b * 1e6:g},{c:g},{m:.5f}" for a, b, c, m in zip(r, lam, f, mu,
+                                                                           strict=True)]
+    path.write_text("tip_radius [um],spacing [um],normal_load [N],friction_coefficient\n"
+                    + "\n".join(rows) + "\n")
+    return path
+
+
+def test_fit_flags_an_ill_determined_parameter_of_the_best_law(tmp_path):
+    from tactile_friction.cli.design import ill_determined
+
+    assert ill_determined(1.0, 0.5) is None
+    assert "standard error" in ill_determined(1.0, 1.0)
+    assert "singular" in ill_determined(1.0, float("nan"))
+    assert "singular" in ill_determined(1.0, None)
+    data = _ill_determined_csv(tmp_path / "m.csv")
+    d = json.loads(run("fit", str(data), "--laws", "constant,pressure", "--format",
+                       "json").stdout)
+    assert d["best"] == "pressure"
+    assert d["best_ill_determined"] == ["intrinsic_shear_strength"]
+    laws = {lf["name"]: lf for lf in d["laws"]}
+    p = laws["pressure"]["parameters"]
+    assert p["intrinsic_shear_strength"]["unit"] == "Pa"
+    assert p["intrinsic_shear_strength"]["ill_determined"] is True
+    se = p["intrinsic_shear_strength"]["standard_error"]
+    assert se >= abs(p["intrinsic_shear_strength"]["value"])
+    assert p["pressure_coefficient"] | {"unit": "1", "ill_determined": False} == \
+        p["pressure_coefficient"]
+    assert laws["constant"]["ill_determined"] == []
+    assert any("the best law, pressure" in n and "do not pin it down" in n for n in d["notes"])
+    table = run("fit", str(data), "--laws", "constant,pressure")
+    text = " ".join(table.stdout.split())
+    assert table.returncode == 0 and "ill-determined" in text
+    assert "the best law, pressure, has an ill-determined parameter" in text
+    assert " kPa " in text and "(plain number)" in text   # every parameter with its unit
+    # the default data: units and standard errors; the best law (effective-load) is determined
+    text = run("fit").stdout
+    assert "shear_strength" in text and "1.854 MPa" in text and "0.29 MPa" in text
+    assert "film_thickness" in text and " nm" in text
+    assert "ill-determined" in text.split("pressure-adhesive")[0].split("\n  pressure ")[1]
+    assert "the best law" not in text
+
+
+def test_a_singular_fit_has_no_standard_error_and_is_flagged():
+    r, lam, f = np.full(5, 5e-6), np.full(5, 20e-6), np.ones(5)      # one texture, one load
+    mu = np.array([0.47, 0.48, 0.49, 0.48, 0.475])
+    data = FitData(r, lam, f, ("normal",) * 5, mu, tuple("abcde"), ("repeats",) * 5)
+    from tactile_friction.cli.design import ill_determined
+
+    fit = fit_law("pressure", data)        # tau0 and alpha p cannot be told apart at one p
+    assert all(ill_determined(v, se) for v, se in fit.parameters.values())
+    assert ill_determined(*fit_law("constant", data).parameters["shear_strength"]) is None
+
+
+def test_help_of_fit_sweep_design_variability_teaches():
+    import argparse
+    import shlex
+
+    from tactile_friction.cli import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    for name in ("fit", "sweep", "design", "variability"):
+        p = sub.choices[name]
+        assert p.formatter_class is argparse.RawDescriptionHelpFormatter
+        for a in p._actions:
+            if isinstance(a, argparse._HelpAction) or a.dest == "overwrite":
+                continue            # --overwrite is added for every command in cli/__init__
+            assert a.help, (name, a.dest)
+            text = p._get_formatter()._expand_help(a)          # %(default)s filled in
+            has_default = a.default not in (None, argparse.SUPPRESS)
+            assert "default" in text or not has_default, (name, a.dest, text)
+            if has_default and not isinstance(a.default, (bool, list)):
+                assert str(a.default) in text, (name, a.dest, text)
+        lines = p.epilog.splitlines()
+        assert lines[0] == "Examples:" and 2 <= len(lines) - 1 <= 3
+        for line in lines[1:]:
+            argv = shlex.split(line)
+            assert argv[:2] == ["tactile", name]
+            assert parser.parse_args(argv[1:]).command == name
+    shown = run("sweep", "--help").stdout
+    assert "Examples:\n  tactile sweep --texture R5-L20 --load 0.2N:5N:6\n" in shown
+    assert "5-95% band" in run("variability", "--help").stdout        # no stray %%
+
+
+def test_variability_refuses_a_base_sample_count_that_is_not_a_power_of_two():
+    out = run("variability", "--texture", "R5-L20", "--sensitivity", "--base-samples", "100")
+    assert out.returncode == 2 and "power of 2" in out.stderr and "128" in out.stderr
+
+
+def test_sweep_tables_one_row_per_point():
+    out = run("sweep", "--texture", "R5-L20", "--load", "0.2N:5N:6")
+    assert out.returncode == 0
+    rows = out.stdout.splitlines()[2:]
+    assert len(rows) == 6 and rows[0].split()[:2] == ["200", "mN"]
+    assert rows[-1].split()[:2] == ["5", "N"]                    # linear: 0.2, 1.16, ... 5 N
+    assert rows[1].split()[:2] == ["1.16", "N"]
+    two = run("sweep", "--tip-radius", "2um,5um", "--spacing", "20um:100um:3")
+    lines = two.stdout.splitlines()
+    assert two.returncode == 0 and "tip_radius" in lines[1] and "spacing" in lines[1]
+    assert len(lines) == 2 + 6 and lines[3].split()[:4] == ["2", "um", "60", "um"]
+    bad = run("sweep", "--tip-radius", "1um:20um:3", "--spacing", "10um:300um:3", "--plot",
+              "x.png", "--plot-axes", "load,spacing")
+    assert bad.returncode == 2 and "--plot-axes" in bad.stderr
+
+
+def test_heatmap_axes_in_the_units_typed_and_log_only_when_log_spaced(tmp_path):
+    from tactile_friction.cli import build_parser
+    from tactile_friction.cli.design import axis_display, sweep_plot_options
+    from tactile_friction.sweep import sweep_figure
+
+    assert axis_display("1um:20um:40", "--tip-radius", "m") == ("um", pytest.approx(1e-6))
+    assert axis_display("100mN:2N:5", "--load", "N") == ("mN", pytest.approx(1e-3))
+    assert axis_display("0.2N,0.5N", "--load", "N") == ("N", 1.0)
+    assert axis_display("0.3:0.7:3", "--loss-fraction", "") == ("-", 1.0)
+
+    def options(*argv):
+        return sweep_plot_options(build_parser().parse_args(["sweep", *argv]))
+
+    o = options("--tip-radius", "1um:20um:4", "--load", "100mN:2N:5")
+    assert o["units"]["tip_radius"][0] == "um" and o["units"]["normal_load"][0] == "mN"
+    assert o["log"] == set()                                   # ranges are linear by default
+    assert options("--spacing", "10um:300um:4:log")["log"] == {"spacing"}
+    assert options("--spacing", "10um:300um:4", "--log")["log"] == {"spacing"}
+    assert options("--spacing", "10um:300um:4:lin", "--log")["log"] == set()
+    assert options("--spacing", "10um,20um", "--log")["log"] == set()     # a list: linear
+
+    ds = sweep({"tip_radius": np.linspace(1e-6, 20e-6, 4),
+                "normal_load": np.linspace(0.1, 2.0, 5)}, {"spacing": 50e-6})
+    fig = sweep_figure(ds, "normal_load", "tip_radius", **o)
+    ax = fig.axes[0]
+    assert ax.get_xlabel() == "normal load [mN]" and ax.get_ylabel() == "tip radius [um]"
+    assert ax.get_xscale() == "linear" and ax.get_yscale() == "linear"
+    lo, hi = ax.get_xlim()
+    assert 0 <= lo < 100 and 2000 < hi < 2300                 # mN, not N
+    ds = sweep({"spacing": np.geomspace(10e-6, 300e-6, 4), "skin": ["normal", "damp"]},
+               {"tip_radius": 5e-6, "normal_load": 1.0})
+    fig = sweep_figure(ds, "skin", "spacing", units={"spacing": ("um", 1e-6)},
+                       log={"spacing"})
+    ax = fig.axes[0]
+    assert ax.get_yscale() == "log" and ax.get_ylabel() == "spacing [um]"
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["normal", "damp"]
+    # without being told, a constant ratio is log and a constant step linear
+    assert sweep_figure(ds, "skin", "spacing").axes[0].get_yscale() == "log"
+    # through the command line, a skin axis in the heatmap (it used to fail)
+    png = tmp_path / "h.png"
+    out = run("sweep", "--texture", "R5-L20", "--load", "100mN:2N:3", "--skin", "normal,damp",
+              "--plot", str(png))
+    assert out.returncode == 0, out.stderr
+    assert png.read_bytes()[:4] == b"\x89PNG"

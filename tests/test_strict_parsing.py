@@ -201,10 +201,17 @@ def test_ranges_follow_the_conventions():
     np.testing.assert_allclose(parse_range("1N:3N:3", "--load", "N"), [1, 2, 3])
     np.testing.assert_allclose(parse_range("1N:100N:3:log", "--load", "N"), [1, 10, 100])
     np.testing.assert_allclose(parse_range("1N:100N:3:lin", "--load", "N"), [1, 50.5, 100])
-    # log=None (the default) keeps the auto mode: log spacing over two decades or more
-    np.testing.assert_allclose(parse_range("1N:100N:3", "--load", "N"), [1, 10, 100])
+    # linear by default, over two decades too (START:STOP:COUNT, conventions page); log=None
+    # (the old automatic choice) is linear as well
+    np.testing.assert_allclose(parse_range("1N:100N:3", "--load", "N"), [1, 50.5, 100])
+    np.testing.assert_allclose(parse_range("1N:100N:3", "--load", "N", log=None), [1, 50.5, 100])
     np.testing.assert_allclose(parse_range("1N:100N:3", "--load", "N", log=False), [1, 50.5, 100])
     np.testing.assert_allclose(parse_range("1N:10N:2", "--load", "N", log=True), [1, 10])
+    # the fourth field decides over the caller's flag
+    np.testing.assert_allclose(parse_range("1N:100N:3:lin", "--load", "N", log=True),
+                               [1, 50.5, 100])
+    np.testing.assert_allclose(parse_range("1N:100N:3:log", "--load", "N", log=False),
+                               [1, 10, 100])
     assert len(parse_range("1N:2N", "--load", "N", default_count=7)) == 7
     assert len(parse_range("1N:2N::log", "--load", "N", default_count=7)) == 7
     for count in ("1", "0", "100000001", "9" * 5000):
@@ -230,6 +237,8 @@ def test_parse_values_dispatches():
     np.testing.assert_allclose(parse_values("1um:3um:3", "--r", "m"), [1e-6, 2e-6, 3e-6])
     np.testing.assert_allclose(parse_values("1um:100um:3", "--r", "m", log=False),
                                [1e-6, 50.5e-6, 100e-6])
+    np.testing.assert_allclose(parse_values("1um:100um:3", "--r", "m"), [1e-6, 50.5e-6, 100e-6])
+    np.testing.assert_allclose(parse_values("1um:100um:3:log", "--r", "m"), [1e-6, 1e-5, 1e-4])
     np.testing.assert_allclose(parse_values("0mm:2mm:3", "--depth", "m", min_inclusive=True),
                                [0, 1e-3, 2e-3])
     assert "out of range" in refused("0.5,2", "--f", "", reader=parse_values, maximum=1.0)

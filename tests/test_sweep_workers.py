@@ -3,8 +3,6 @@ and Monte Carlo sample sets evaluated in one vectorised call (issue: sweep throu
 
 import json
 import math
-import subprocess
-import sys
 import tracemalloc
 from dataclasses import replace
 
@@ -18,16 +16,13 @@ from tactile_friction.models.finger_on_texture import finger_on_texture
 from tactile_friction.sweep import _blocks, available_workers, sweep, write_sweep
 from tactile_friction.units import InputError
 
+from .reference import run_cli as run
+
 xr = pytest.importorskip("xarray")
 h5py = pytest.importorskip("h5py")
 
 AXES = {"tip_radius": np.geomspace(1e-6, 20e-6, 7), "spacing": np.geomspace(10e-6, 400e-6, 9),
         "normal_load": [0.5, 1.0, 2.0]}
-
-
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "tactile_friction.cli", *args],
-                          capture_output=True, text=True, timeout=300)
 
 
 def assert_same(a, b):

@@ -248,9 +248,8 @@ def _settle_now(skin, hydration, countersurface, countersurface_young_modulus,
 
     if shear_strength is not None and shear_law not in (None, "constant"):
         raise InputError("give shear_strength (a constant) or shear_law, not both")
-    if shear_law is None and shear_parameters:
-        raise InputError(f"unexpected arguments: {', '.join(sorted(shear_parameters))} (law "
-                         "parameters go with shear_law)")
+    if shear_parameters:
+        _check_keywords(shear_parameters, shear_law)
     tau = None if shear_strength is None else as_si(shear_strength, "shear_strength", "Pa",
                                                     min_inclusive=True)
     if shear_law == "constant":      # the constant law by name: its parameter is shear_strength
@@ -262,6 +261,60 @@ def _settle_now(skin, hydration, countersurface, countersurface_young_modulus,
     settled = resolve_model_inputs(tau, law, calibration=calibration, loss_fraction=beta,
                                    work_of_adhesion=w, skin=cond.name, hydration=h)
     return _Settled(settled, cond, cs, fp, h)
+
+
+#: Names users reach for, and the keyword :func:`predict` calls them.
+_ALIASES = {"load": "normal_load", "force": "normal_load", "F": "normal_load",
+            "radius": "tip_radius", "R": "tip_radius", "asperity_radius": "tip_radius",
+            "pitch": "spacing", "period": "spacing", "wavelength": "spacing",
+            "W12": "work_of_adhesion", "adhesion_energy": "work_of_adhesion",
+            "surface_energy": "work_of_adhesion", "beta": "loss_fraction",
+            "tau": "shear_strength", "skin_state": "skin", "skin_condition": "skin",
+            "material": "countersurface", "counter_surface": "countersurface",
+            "young_modulus": "countersurface_young_modulus",
+            "poisson_ratio": "countersurface_poisson_ratio", "law": "shear_law"}
+
+
+def _check_keywords(extra: dict, shear_law) -> None:
+    """Refuse keywords that are not a parameter of ``predict`` nor of the named shear law,
+    suggesting the nearest name (``load`` -> ``normal_load``)."""
+    import difflib
+    import inspect
+
+    from .friction import SHEAR_LAWS
+
+    own = [p for p in inspect.signature(predict).parameters if p != "shear_parameters"]
+    law_cls = SHEAR_LAWS.get(shear_law) if isinstance(shear_law, str) else None
+    law_params = [p.name for p in law_cls.PARAMETERS] if law_cls is not None else []
+    every_law = sorted({p.name for cls in SHEAR_LAWS.values() for p in cls.PARAMETERS})
+    if law_cls is not None:
+        unknown = [k for k in extra if k not in law_params]
+    elif shear_law is None:
+        unknown = list(extra)
+    else:
+        return                      # a ShearLaw object or an unknown name: the law says
+    if not unknown:
+        return
+    hints = []
+    for k in sorted(unknown):
+        if k in every_law:
+            laws = [n for n, cls in SHEAR_LAWS.items() if k in [p.name for p in cls.PARAMETERS]]
+            hints.append(f"{k!r} is a parameter of the shear law{'s' if len(laws) > 1 else ''} "
+                         f"{', '.join(map(repr, laws))}: give shear_law={laws[0]!r} with it")
+            continue
+        best = _ALIASES.get(k) or next(iter(difflib.get_close_matches(
+            k, own + law_params + every_law, n=1, cutoff=0.6)), None)
+        if best in every_law and best not in law_params:
+            hints.append(f"{k!r}: did you mean {best!r} (a parameter of a shear law: give "
+                         f"shear_law with it)?")
+        elif best:
+            hints.append(f"{k!r}: did you mean {best!r}?")
+        else:
+            hints.append(f"{k!r} is not a parameter")
+    where = f"of shear_law {shear_law!r} ({', '.join(law_params)}) or " if law_cls else ""
+    raise InputError(f"unexpected keyword argument{'s' if len(unknown) > 1 else ''} "
+                     f"{', '.join(map(repr, sorted(unknown)))}: not a parameter {where}of "
+                     f"predict; " + "; ".join(hints))
 
 
 def _finish(result, st: _Settled):

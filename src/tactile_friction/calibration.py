@@ -33,7 +33,6 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
-from scipy import optimize
 
 from .bodies.condition import SKIN_CONDITIONS, skin_condition
 from .bodies.finger_file import resolve_finger
@@ -49,10 +48,11 @@ from .units import InputError, as_si
 
 __all__ = ["Calibration", "DEFAULT_LOSS_FRACTION", "FitData", "FitResult", "LawFit",
            "ModelCalibration", "ModelInputs", "best_calibration", "calibration_from_fit",
-           "compare_laws", "default_calibration", "fit_law", "held_out_calibration",
+           "compare_laws", "default_calibration", "fit_default", "fit_law", "held_out_calibration",
            "load_fit_data", "parity_plot",
            "per_sample_shear_strength", "read_calibration_file", "resolve_calibration",
-           "resolve_model_inputs", "thesis_fit_data", "write_calibration_file"]
+           "resolve_model_inputs", "thesis_fit_data", "write_calibration_file",
+           "write_default_calibration"]
 
 
 # -- data ---------------------------------------------------------------------------------------
@@ -349,6 +349,8 @@ class _Problem:
 
 
 def _solve(problem: _Problem, data: FitData, finger, x0=None):
+    from scipy import optimize  # imported here: predicting with a stored law needs none
+
     init, lo, hi = problem.start_and_bounds()
     x0 = init if x0 is None else np.asarray(x0, dtype=float)
     scale = np.where(init > 0, init, 1.0)
@@ -525,9 +527,14 @@ def _countersurface_of(data: FitData) -> str:
     return names.pop() if len(names) == 1 else "mixed"
 
 
-@lru_cache(maxsize=16)
-def best_calibration(loss_fraction: float = DEFAULT_LOSS_FRACTION) -> ModelCalibration:
-    """The default calibration: of every law of the registry, the one with the lowest
+#: The bundled default calibration (``data/default_calibration.json``): :func:`fit_default`'s
+#: result stored so that ``predict`` neither refits nor imports scipy; a test refits it and
+#: compares (regenerate with ``python -m tactile_friction.calibration``).
+DEFAULT_CALIBRATION_FILE = "default_calibration.json"
+
+
+def fit_default(loss_fraction: float = DEFAULT_LOSS_FRACTION) -> ModelCalibration:
+    """The default calibration fitted now: of every law of the registry, the one with the lowest
     leave-one-out error on the five dry-skin textures of Ch 4.2, fitted at ``loss_fraction``.
 
     Parameters
@@ -536,6 +543,73 @@ def best_calibration(loss_fraction: float = DEFAULT_LOSS_FRACTION) -> ModelCalib
         beta [-] of the fit; 0.55 (Ch 4.2).
     """
     return calibration_from_fit(compare_laws(loss_fraction=float(loss_fraction)))
+
+
+def _calibration_from_json(doc: dict, where: str) -> ModelCalibration:
+    """A :class:`ModelCalibration` from the JSON of :meth:`ModelCalibration.as_json`; errors
+    name ``where`` (the file)."""
+    try:
+        law = shear_law(doc["shear_law"], **doc["parameters"])
+        beta = float(doc["loss_fraction"])
+        w = {}
+        for k, v in doc.get("work_of_adhesion", {}).items():
+            try:
+                w[str(k)] = float(v)
+            except (TypeError, ValueError):
+                raise InputError(f"calibration = {where!r}: work_of_adhesion[{k}] = {v!r} is "
+                                 "not a number (N/m)") from None
+    except InputError:
+        raise
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise InputError(f"calibration = {where!r}: missing or bad entry {exc}") from None
+    if not 0.0 <= beta <= 1.0:
+        raise InputError(f"calibration = {where!r}: loss_fraction = {beta:g} is out of range: "
+                         "expected 0 to 1")
+    return ModelCalibration(law, beta, float(doc.get("loo_mean_abs_relative_error", "nan")),
+                            str(doc.get("provenance", "")), w, int(doc.get("points", 0)),
+                            str(doc.get("finger", "thesis-index")),
+                            str(doc.get("countersurface", "stainless steel")))
+
+
+@lru_cache(maxsize=16)
+def best_calibration(loss_fraction: float = DEFAULT_LOSS_FRACTION) -> ModelCalibration:
+    """The default calibration: of every law of the registry, the one with the lowest
+    leave-one-out error on the five dry-skin textures of Ch 4.2, fitted at ``loss_fraction``.
+
+    At beta = 0.55 (the thesis's, Ch 4.2) it is read from the bundled
+    ``data/default_calibration.json`` (the stored result of :func:`fit_default`, checked against
+    a refit by the tests); at another loss fraction it is fitted now.
+
+    Parameters
+    ----------
+    loss_fraction : float
+        beta [-] of the fit; 0.55 (Ch 4.2).
+    """
+    if float(loss_fraction) == DEFAULT_LOSS_FRACTION:
+        from importlib import resources
+
+        text = resources.files("tactile_friction.data").joinpath(
+            DEFAULT_CALIBRATION_FILE).read_text(encoding="utf-8")
+        return _calibration_from_json(json.loads(text), DEFAULT_CALIBRATION_FILE)
+    return fit_default(loss_fraction)
+
+
+def write_default_calibration(path=None) -> Path:
+    """Refit the default calibration (:func:`fit_default`) and store it in the package's
+    ``data/default_calibration.json`` (or ``path``); run after the calibration data, the
+    chain or the law registry change (``python -m tactile_friction.calibration``).
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        Where to write; the package's data folder by default.
+    """
+    from .fileio import write_atomic
+
+    target = Path(path) if path is not None else Path(__file__).parent / "data" / \
+        DEFAULT_CALIBRATION_FILE
+    doc = fit_default().as_json()
+    return write_atomic(target, json.dumps(doc, indent=2, allow_nan=False) + "\n")
 
 
 def held_out_calibration(index: int, data: FitData | None = None, *,
@@ -599,27 +673,8 @@ def read_calibration_file(path) -> ModelCalibration:
     if not isinstance(doc, dict) or doc.get("kind") != "tactile-friction calibration":
         raise InputError(f"calibration = {str(p)!r} is not a calibration file (written by "
                          "'tactile fit --output')")
-    try:
-        law = shear_law(doc["shear_law"], **doc["parameters"])
-        beta = float(doc["loss_fraction"])
-        w = {}
-        for k, v in doc.get("work_of_adhesion", {}).items():
-            try:
-                w[str(k)] = float(v)
-            except (TypeError, ValueError):
-                raise InputError(f"calibration = {str(p)!r}: work_of_adhesion[{k}] = {v!r} is "
-                                 "not a number (N/m)") from None
-    except InputError:
-        raise
-    except (KeyError, TypeError, ValueError, AttributeError) as exc:
-        raise InputError(f"calibration = {str(p)!r}: missing or bad entry {exc}") from None
-    if not 0.0 <= beta <= 1.0:
-        raise InputError(f"calibration = {str(p)!r}: loss_fraction = {beta:g} is out of range: "
-                         "expected 0 to 1")
-    return ModelCalibration(law, beta, float(doc.get("loo_mean_abs_relative_error", "nan")),
-                            f"{doc.get('provenance', '')} (file {p})", w,
-                            int(doc.get("points", 0)), str(doc.get("finger", "thesis-index")),
-                            str(doc.get("countersurface", "stainless steel")))
+    cal = _calibration_from_json(doc, str(p))
+    return replace(cal, provenance=f"{cal.provenance} (file {p})")
 
 
 def resolve_calibration(calibration=None) -> ModelCalibration:
@@ -862,3 +917,7 @@ def default_calibration(loss_fraction: float = DEFAULT_LOSS_FRACTION,
         provenance=(f"least-squares constant shear strength over the {len(x)} dry-skin "
                     f"textures of Thesis Ch 4.2 (1 N, thesis index finger), beta = "
                     f"{loss_fraction:g}, W12 = {w * 1e3:g} mN/m"))
+
+
+if __name__ == "__main__":                              # pragma: no cover - maintenance
+    print(write_default_calibration())

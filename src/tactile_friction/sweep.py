@@ -46,7 +46,8 @@ from .models.finger_on_texture import (
 from .units import InputError
 from .validity import is_valid
 
-__all__ = ["ENCODINGS", "SWEEPABLE", "available_workers", "plot_sweep", "sweep", "write_sweep"]
+__all__ = ["AXIS_LABELS", "ENCODINGS", "SWEEPABLE", "available_workers", "plot_sweep", "sweep",
+           "sweep_figure", "write_sweep"]
 
 #: inputs that can be swept, with their units ("skin" is categorical)
 SWEEPABLE = {"tip_radius": "m", "spacing": "m", "normal_load": "N", "work_of_adhesion": "N/m",
@@ -594,8 +595,47 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
             "attrs": written}
 
 
-def plot_sweep(ds, x: str, y: str, *, select: dict | None = None) -> bytes:
-    """PNG heatmaps of mu and its adhesion / deformation split over (x, y), invalid masked.
+def _geometric(values) -> bool:
+    """Whether 1-D values are log-spaced: positive, at least three, a constant ratio and not a
+    constant step (the default of :func:`plot_sweep` when it is not told)."""
+    v = np.asarray(values)
+    if v.dtype.kind not in "fi" or v.size < 3 or not np.all(v > 0):
+        return False
+    steps = np.diff(v)
+    ratios = v[1:] / v[:-1]
+    return bool(np.allclose(ratios, ratios[0], rtol=1e-6)
+                and not np.allclose(steps, steps[0], rtol=1e-6))
+
+
+def _edges(centres: np.ndarray, log: bool) -> np.ndarray:
+    """Cell edges around the grid values: geometric means on a log axis, arithmetic means
+    otherwise, the end cells mirrored (not below zero for values that are not negative)."""
+    c = np.log(centres) if log else np.asarray(centres, dtype=float)
+    with np.errstate(over="ignore", invalid="ignore"):
+        if c.size == 1:
+            e = np.array([c[0] - 0.5, c[0] + 0.5])
+        else:
+            mid = c[:-1] + 0.5 * np.diff(c)
+            e = np.concatenate([[c[0] - (mid[0] - c[0])], mid, [c[-1] + (c[-1] - mid[-1])]])
+        if log:
+            e = np.exp(e)
+        elif np.all(c >= 0):        # a load or a length: the axis does not go below zero
+            e[0] = max(e[0], 0.0)
+    big = np.finfo(float).max       # the end cells of values near the float limit
+    return np.clip(np.nan_to_num(e, nan=0.0, posinf=big, neginf=-big), -big, big)
+
+
+#: how an axis of :func:`sweep_figure` is labelled, by sweep input
+AXIS_LABELS = {"tip_radius": "tip radius", "spacing": "spacing", "normal_load": "normal load",
+               "work_of_adhesion": "work of adhesion W12", "shear_strength": "shear strength",
+               "loss_fraction": "loss fraction beta", "hydration": "hydration",
+               "skin": "skin state"}
+
+
+def sweep_figure(ds, x: str, y: str, *, select: dict | None = None, units: dict | None = None,
+                 log=None):
+    """The matplotlib Figure of :func:`plot_sweep`: heatmaps of mu and its adhesion /
+    deformation split over (x, y), the invalid region hatched.
 
     Parameters
     ----------
@@ -605,38 +645,114 @@ def plot_sweep(ds, x: str, y: str, *, select: dict | None = None) -> bytes:
         The two swept dimensions on the axes.
     select : dict, optional
         Index along every other dimension (the first by default).
+    units : dict, optional
+        Axis name -> (unit label, the unit's size in SI), e.g. ``{"tip_radius": ("um",
+        1e-6)}``: the axis is drawn in that unit (the unit a user typed); SI otherwise.
+    log : iterable of str, optional
+        The axes drawn on a logarithmic scale (those swept as log-spaced ranges); by default
+        the axes whose values have a constant ratio.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     from matplotlib.figure import Figure
 
+    for name in (x, y):
+        if name not in ds.dims:
+            raise InputError(f"{name!r} is not an axis of the sweep: expected one of "
+                             f"{', '.join(ds.dims)}")
+    if x == y:
+        raise InputError(f"the heatmap needs two different axes (got {x!r} twice)")
+    units = dict(units or {})
     sel = {d: 0 for d in ds.dims if d not in (x, y)}
     sel.update(select or {})
     sub = ds.isel({k: v for k, v in sel.items() if isinstance(v, int)})
+
+    def axis(name):
+        values = sub[name].values
+        if values.dtype.kind not in "fi":           # categorical (skin): positions, labels
+            pos = np.arange(values.size, dtype=float)
+            return pos, _edges(pos, False), False, [str(v) for v in values], ""
+        si = ds[name].attrs.get("units", "") or "-"
+        label, size = units.get(name, (si, 1.0))
+        with np.errstate(over="ignore"):
+            shown = values / size
+        if not np.all(np.isfinite(shown)):     # beyond floats in the unit typed: SI
+            label, shown = si, values
+        if not np.all(np.abs(shown) < 1e200):
+            raise InputError(f"{name} reaches {np.max(np.abs(shown)):.3g} {label}: too large "
+                             "for an axis of a heatmap")
+        on_log = (name in log) if log is not None else _geometric(values)
+        on_log = bool(on_log and np.all(shown > 0))
+        return shown, _edges(shown, on_log), on_log, None, label
+
+    xs, x_edges, x_log, x_ticks, x_unit = axis(x)
+    ys, y_edges, y_log, y_ticks, y_unit = axis(y)
     fig = Figure(figsize=(14, 4.2))
     axes = fig.subplots(1, 3, sharey=True)
-    xs, ys = sub[x].values, sub[y].values
     for ax, (var, title) in zip(axes, (("friction_coefficient", "mu"),
                                        ("adhesion_friction_coefficient", "adhesion part"),
                                        ("deformation_friction_coefficient", "deformation part")),
                                 strict=True):
         z = sub[var].transpose(y, x).values
         ok = sub["valid"].transpose(y, x).values.astype(bool)
-        mesh = ax.pcolormesh(xs, ys, np.where(ok, z, np.nan), shading="auto", cmap="viridis")
-        ax.contourf(xs, ys, (~ok).astype(float), levels=[0.5, 1.5], colors="none",
-                    hatches=["///"])
-        cs = ax.contour(xs, ys, np.where(ok, z, np.nan), colors="w", linewidths=0.6)
-        ax.clabel(cs, fontsize=7)
+        shown = np.where(ok, z, np.nan)
+        mesh = ax.pcolormesh(x_edges, y_edges, shown, shading="flat", cmap="viridis")
+        if (~ok).any():                 # every invalid cell hatched whole
+            ax.pcolor(x_edges, y_edges, np.ma.masked_where(ok, np.ones(ok.shape)),
+                      hatch="///", facecolor="none", edgecolor="0.35", linewidth=0.0)
+        categorical = x_ticks is not None or y_ticks is not None
+        if not categorical and np.isfinite(shown).sum() >= 4 and xs.size > 1 and \
+                ys.size > 1 and np.nanmax(shown) > np.nanmin(shown):
+            cs = ax.contour(xs, ys, shown, colors="w", linewidths=0.6)
+            ax.clabel(cs, fontsize=7)
         fig.colorbar(mesh, ax=ax, label=f"{title} [-]")
         ax.set_title(f"{title} (hatched: outside the validity domain)", fontsize=9)
-        if np.all(xs > 0) and xs.max() / xs.min() > 20:
+        if x_log:
             ax.set_xscale("log")
-        ax.set_xlabel(f"{x} [{ds[x].attrs.get('units', '')}]")
-    if np.all(ys > 0) and ys.max() / ys.min() > 20:
+        if x_ticks is not None:
+            ax.set_xticks(xs, x_ticks)
+        ax.set_xlabel(f"{AXIS_LABELS.get(x, x)}" + (f" [{x_unit}]" if x_unit else ""))
+    if y_log:
         axes[0].set_yscale("log")
-    axes[0].set_ylabel(f"{y} [{ds[y].attrs.get('units', '')}]")
-    fixed = ", ".join(f"{k} = {sub[k].values!s}" for k in sel if k in sub.coords)
+    if y_ticks is not None:
+        axes[0].set_yticks(ys, y_ticks)
+    axes[0].set_ylabel(f"{AXIS_LABELS.get(y, y)}" + (f" [{y_unit}]" if y_unit else ""))
+
+    def fixed_value(k):
+        v = sub[k].values.item()
+        if isinstance(v, str):
+            return f"{k} = {v}"
+        label, size = units.get(k, (ds[k].attrs.get("units", ""), 1.0))
+        return f"{k} = {v / size:.4g}" + (f" {label}" if label and label != "1" else "")
+
+    fixed = ", ".join(fixed_value(k) for k in sel if k in sub.coords)
     fig.suptitle(f"Fingerpad on texture sweep{' at ' + fixed if fixed else ''}", fontsize=10)
+    return fig
+
+
+def plot_sweep(ds, x: str, y: str, *, select: dict | None = None, units: dict | None = None,
+               log=None) -> bytes:
+    """PNG heatmaps of mu and its adhesion / deformation split over (x, y), invalid hatched
+    (:func:`sweep_figure`).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The output of :func:`sweep`.
+    x, y : str
+        The two swept dimensions on the axes.
+    select : dict, optional
+        Index along every other dimension (the first by default).
+    units : dict, optional
+        Axis name -> (unit label, its size in SI): the unit each axis is drawn in.
+    log : iterable of str, optional
+        The axes on a logarithmic scale (by default those with a constant ratio).
+    """
     import io
 
+    fig = sweep_figure(ds, x, y, select=select, units=units, log=log)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=100, bbox_inches="tight",
                 metadata={"Software": "tactile-friction"})

@@ -36,12 +36,21 @@ evaluates ``5 - 3`` and reads ``5.5.5`` as a product):
   as ``u``) joined by ``*``, ``·``, ``/`` or spaces, parentheses, and powers ``^`` or ``**``
   followed by a number (``m^2``, ``m^-1``, ``m^(1/2)``, ``m^(−1/2)``); a leading ``/`` is a
   reciprocal (``/mm``). No number outside a power, no ``+`` or ``-`` outside a power, no comma.
-  The unit text goes to pint as a unit (parsed once per text, cached) and the value is
-  ``float(NUMBER) * factor``, the factor from that unit to the SI unit computed once per pair
-  (cached); a factor 1/10^k (a prefix: ``um``, ``mm^2``) divides by 10^k instead, so that
-  ``5um`` is ``5e-06`` as written, not ``5 * 1e-06 = 4.9999999999999996e-06``. An offset
-  unit (``degC``, ``degF``) is converted by pint itself (``20 degC`` is 293.15 K); no
-  parameter of the package is a temperature, so this matters only for a ``K`` target.
+  The value is ``float(NUMBER) * factor``, the factor from that unit to the SI unit computed
+  once per pair (cached); a factor 1/10^k (a prefix: ``um``, ``mm^2``) divides by 10^k
+  instead, so that ``5um`` is ``5e-06`` as written, not ``5 * 1e-06 =
+  4.9999999999999996e-06``, and a factor within 1e-13 of 10^k is 10^k exactly.
+* **Without pint** (issue 14): a unit made of the SI symbols ``m g s N Pa J W Hz K`` with the
+  prefixes ``P T G M k h d c m u n p f`` (``µ``, ``μ``: ``u``), joined as above with whole or
+  dyadic powers (``m^2``, ``m^-1``, ``m^(1/2)``), and a target unit of that kind, are
+  converted by a table of powers of ten and a dimension check over m, kg, s and K, without
+  importing pint (which costs about half a second): ``5 um``, ``20 mN/m``, ``1N``, ``47kPa``,
+  ``1.5e-8 kg/m^2``. The result is the one pint gives, bit for bit. Any other word (``meter``,
+  ``micrometer``, ``inch``, ``min``, ``h``, ``AU``, ``deg``, ``degC``, ``cd``), prefix
+  (``da``, ``E``, ``a``) or power (``m^(1/3)``), or a factor that is not a whole power of ten
+  (``mm^(1/2)`` to ``m^(1/2)``), goes to pint as a unit (parsed once per text, cached).
+  An offset unit (``degC``, ``degF``) is converted by pint itself (``20 degC`` is 293.15 K);
+  no parameter of the package is a temperature, so this matters only for a ``K`` target.
 * A **dimensionless** parameter (unit ``""`` or ``"1"``) takes a plain NUMBER (``0.55``,
   ``-0.7``, ``−0.7``, ``+3``, ``1e-3``): no unit, no percent, no expression.
 * One value is at most 200 characters (its unit at most 64); a longer text is refused at once,
@@ -52,7 +61,9 @@ evaluates ``5 - 3`` and reads ``5.5.5`` as a product):
   ``1N,``) is refused. In a dimensionless parameter ``0,5`` is the list (0, 5): a comma always
   separates values there.
 * A **range** (:func:`parse_range`) is ``START:STOP[:COUNT[:lin|log]]``, START and STOP each
-  one value as above, COUNT a whole number (ASCII digits) from 2 to 10^8.
+  one value as above, COUNT a whole number (ASCII digits) from 2 to 10^8. It is linearly
+  spaced (``1N:3N:3`` is 1, 2, 3 N) unless the fourth field says ``log``
+  (``1N:100N:3:log`` is 1, 10, 100 N), in every command.
 * :func:`parse_values` reads any of the three: a range when the text holds ``:``, a list when
   it holds ``,``, else one value.
 """
@@ -395,6 +406,203 @@ def _pint_unit(text: str) -> Any:
     return ureg().Unit(text if text not in ("", "1") else "dimensionless")
 
 
+# --- the pint-free fast path (issue 14) -------------------------------------------------------
+#
+# Units made of SI symbols with SI prefixes are 10^k times a product of SI base units, so their
+# factor to another such unit is a power of ten and a dimension check over (m, kg, s, K):
+# no need to import pint (~0.3 s) and build its registry (~0.3 s) for "5 um" or "20 mN/m".
+# Anything else (unit names, non-SI units, offsets, other prefixes) goes to pint unchanged.
+
+#: Symbols read without pint: (power of ten to the SI unit, exponents of the SI base units
+#: m, kg, s and K: the dimension vector).
+_FAST_SYMBOLS: dict[str, tuple[int, tuple[int, int, int, int]]] = {
+    "m": (0, (1, 0, 0, 0)), "g": (-3, (0, 1, 0, 0)), "s": (0, (0, 0, 1, 0)),
+    "N": (0, (1, 1, -2, 0)), "Pa": (0, (-1, 1, -2, 0)), "J": (0, (2, 1, -2, 0)),
+    "W": (0, (2, 1, -3, 0)), "Hz": (0, (0, 0, -1, 0)), "K": (0, (0, 0, 0, 1)),
+}
+
+#: SI prefixes read without pint (``µ`` and ``μ`` are spelled ``u`` by :func:`_unit_syntax`);
+#: ``da``, ``E``, ``a`` and the rest go to pint.
+_FAST_PREFIXES = {"P": 15, "T": 12, "G": 9, "M": 6, "k": 3, "h": 2, "d": -1, "c": -2, "m": -3,
+                  "u": -6, "n": -9, "p": -12, "f": -15}
+
+#: Every word the fast path reads: a symbol, or one prefix and a symbol ("mm", "ms", "kPa",
+#: "kg"). No entry is ambiguous: "Pa" is pascal (no symbol "a"), "min", "cd", "Gy", "h", "T" are
+#: not here and go to pint.
+_FAST_WORDS: dict[str, tuple[int, tuple[int, int, int, int]]] = {
+    **{p + s: (kp + ks, dims) for p, kp in _FAST_PREFIXES.items()
+       for s, (ks, dims) in _FAST_SYMBOLS.items()},
+    **_FAST_SYMBOLS,
+}
+
+#: A unit text as the fast path tokenizes it: the pint spelling of :func:`_unit_syntax`
+#: (``"mN / m"``, ``"N / m ** ( -1 / 2 )"``, ``"1 / mm"``) and the targets the code passes
+#: (``"J/m^2"``, ``"1/m"``, ``"Pa*s"``). Anything else (``°``, ``²``, ``_``) goes to pint.
+_FAST_TEXT = re.compile(r"(?:\s*(?:\*\*|\^|[*/()]|[A-Za-z]+|[+\-]?[0-9]+(?:\.[0-9]+)?))*\s*")
+_FAST_TOKEN = re.compile(r"\*\*|\^|[*/()]|[A-Za-z]+|[+\-]?[0-9]+(?:\.[0-9]+)?")
+
+#: The largest power of ten the fast path returns (10^300 is a finite float).
+_FAST_MAX_POWER = 300
+
+
+class _NotFast(Exception):
+    """The fast path cannot read a unit text: pint reads it."""
+
+
+def _fast_exponent(text: str) -> float:
+    """An exponent as pint reads it (a float); only a dyadic one (denominator at most 256,
+    ``2``, ``-1``, ``0.5``, ``1/4``, ``2.5``) is taken, so that every sum and product of the
+    exponents is exact in floats as it is in pint; ``1/3`` or ``0.1`` go to pint."""
+    e = float(text)
+    if not (abs(e) <= 64 and (e * 256).is_integer()):
+        raise _NotFast(text)
+    return e
+
+
+@lru_cache(maxsize=1024)
+def _fast_unit(text: str) -> tuple[float, tuple[float, ...]] | None:
+    """A unit text as ``(k, dims)``, the unit being ``10^k m^dims[0] kg^dims[1] s^dims[2]
+    K^dims[3]``, read without pint; None when the fast path cannot read it (cached by text).
+
+    Parameters
+    ----------
+    text : str
+        The pint spelling of a unit text (:func:`_unit_syntax`, ``"mN / m"``) or a target unit
+        as the code writes it (``"J/m^2"``, ``"1/m"``, ``""`` and ``"1"`` for none).
+
+    Returns
+    -------
+    tuple or None
+        ``k`` (a float, an integer where the unit is a power of ten of SI) and the exponents
+        of m, kg, s and K (floats); None for a word not in the table, another number than
+        ``1`` as a factor, an exponent that is not dyadic, or text out of this grammar.
+
+    Notes
+    -----
+    Operators bind as in pint: ``**`` and ``^`` (exponent: a signed number, or ``(a)`` or
+    ``(a/b)``) tighter than ``*``, ``/`` and a space, which are applied left to right
+    (``J / m s`` is ``J s / m``, as pint reads it).
+    """
+    if text in ("", "1"):
+        return 0.0, (0.0, 0.0, 0.0, 0.0)
+    if _FAST_TEXT.fullmatch(text) is None:
+        return None
+    toks = _FAST_TOKEN.findall(text)
+    n = len(toks)
+    i = 0
+
+    def primary() -> tuple[float, list[float]]:
+        nonlocal i
+        if i >= n:
+            raise _NotFast(text)
+        tok = toks[i]
+        i += 1
+        if tok == "(":
+            k, dims = product()
+            if i >= n or toks[i] != ")":
+                raise _NotFast(text)
+            i += 1
+            return k, dims
+        if tok == "1":
+            return 0.0, [0.0, 0.0, 0.0, 0.0]
+        entry = _FAST_WORDS.get(tok)
+        if entry is None:
+            raise _NotFast(text)
+        return float(entry[0]), [float(d) for d in entry[1]]
+
+    def exponent() -> float:
+        nonlocal i
+        if i < n and toks[i] == "(":
+            if i + 2 < n and toks[i + 2] == ")":
+                e = _fast_exponent(toks[i + 1])
+                i += 3
+                return e
+            if i + 4 < n and toks[i + 2] == "/" and toks[i + 4] == ")":
+                den = float(toks[i + 3])
+                if den == 0:
+                    raise _NotFast(text)
+                e = _fast_exponent(repr(float(toks[i + 1]) / den))
+                i += 5
+                return e
+            raise _NotFast(text)
+        if i < n:
+            e = _fast_exponent(toks[i])
+            i += 1
+            return e
+        raise _NotFast(text)
+
+    def power() -> tuple[float, list[float]]:
+        nonlocal i
+        k, dims = primary()
+        if i < n and toks[i] in ("**", "^"):
+            i += 1
+            e = exponent()
+            k, dims = k * e, [d * e for d in dims]
+        return k, dims
+
+    def product() -> tuple[float, list[float]]:
+        nonlocal i
+        k, dims = power()
+        while i < n and toks[i] != ")":
+            sign = 1.0
+            if toks[i] in ("*", "/"):
+                sign = -1.0 if toks[i] == "/" else 1.0
+                i += 1
+            k2, dims2 = power()
+            k += sign * k2
+            dims = [d + sign * d2 for d, d2 in zip(dims, dims2, strict=True)]
+        return k, dims
+
+    try:
+        k, dims = product()
+    except (_NotFast, ValueError):
+        return None
+    if i != n:                              # an unmatched ")"
+        return None
+    return k, tuple(d + 0.0 for d in dims)  # -0.0 -> 0.0
+
+
+def _power_of_ten(k: int) -> tuple[str, float]:
+    """The conversion of a factor 10^k: ``("divisor", 10^-k)`` for k < 0 (``5 um`` is then
+    5 / 10^6 = 5e-06 exactly as written), ``("factor", 10^k)`` otherwise; 10^k is the float
+    nearest to it (``float("1e23")``: ``10.0 ** 23`` is one unit in the last place off)."""
+    if k < 0:
+        return "divisor", float(f"1e{-k}")
+    return "factor", float(f"1e{k}")
+
+
+def _fast_factor(spelling: str, target: str) -> tuple[str, Any] | None:
+    """:func:`_factor` without pint for units of SI symbols with SI prefixes, else None.
+
+    Parameters
+    ----------
+    spelling : str
+        The pint spelling of the unit of a value (:func:`_unit_syntax`).
+    target : str
+        The SI unit of the result, as the code writes it (``"m"``, ``"N/m"``, ``"J/m^2"``).
+
+    Returns
+    -------
+    tuple or None
+        ``("dimension", None)`` when the dimensions (exponents of m, kg, s, K) differ,
+        :func:`_power_of_ten` of the factor when it is a whole power of ten (all these units
+        are), None when either text is out of the fast path or the factor is not a whole power
+        of ten (``mm^(1/2)`` to ``m^(1/2)``): pint converts those.
+    """
+    src = _fast_unit(spelling)
+    if src is None:
+        return None
+    tgt = _fast_unit(target)
+    if tgt is None:
+        return None
+    if src[1] != tgt[1]:
+        return "dimension", None
+    k = src[0] - tgt[0]
+    if not (k.is_integer() and abs(k) <= _FAST_MAX_POWER):
+        return None
+    return _power_of_ten(int(k))
+
+
 @lru_cache(maxsize=4096)
 def _factor(spelling: str, target: str) -> tuple[str, Any]:
     """How a unit (pint spelling) converts to ``target``, computed once per pair.
@@ -403,6 +611,23 @@ def _factor(spelling: str, target: str) -> tuple[str, Any]:
     whole d: ``5 um`` is then 5e-06, the float nearest to 5 * 10^-6, not 5 * 1e-06 =
     4.9999999999999996e-06), ``("offset", unit)`` (pint converts each value), ``("unknown",
     pint's message)`` or ``("dimension", None)``.
+
+    Units of SI symbols with SI prefixes (``um``, ``mN/m``, ``kg*m/s^2``, ``J/m^2``) are
+    converted without pint (:func:`_fast_factor`); anything else by pint
+    (:func:`_pint_factor`), with the same result for the same unit.
+    """
+    fast = _fast_factor(spelling, target)
+    if fast is not None:
+        return fast
+    return _pint_factor(spelling, target)
+
+
+def _pint_factor(spelling: str, target: str) -> tuple[str, Any]:
+    """:func:`_factor` by pint (imported here, on first use).
+
+    A factor within 1e-13 of a power of ten 10^k is that power exactly (:func:`_power_of_ten`):
+    pint's products of prefixes (``fm^2``: 1e-15 * 1e-15) can be a unit in the last place off,
+    and the fast path and pint must give the same value for the same unit.
     """
     import pint
 
@@ -422,7 +647,12 @@ def _factor(spelling: str, target: str) -> tuple[str, Any]:
     if zero != 0:
         return "offset", u
     one = float(one)
-    if 0 < one < 1:           # a prefix such as u or m: divide by 10^k, exact for 5 um -> 5e-06
+    if 10.0 ** -_FAST_MAX_POWER <= one <= 10.0 ** _FAST_MAX_POWER:
+        k = round(math.log10(one))
+        exact = float(f"1e{k}")
+        if abs(one - exact) <= 1e-13 * exact:
+            return _power_of_ten(k)
+    if 0 < one < 1:           # a factor 1/d for a whole d (mm/min): divide by d
         inverse = round(1.0 / one)
         if inverse >= 2 and abs(1.0 / inverse - one) <= 1e-15 * one:
             return "divisor", float(inverse)
@@ -521,6 +751,120 @@ def _ordinal(i: int) -> str:
     return f"{n}{suffix}"
 
 
+def _is_text_or_quantity_type(kind: type) -> bool:
+    """True for ``str`` (and its subclasses, ``numpy.str_``) and pint quantity types."""
+    return issubclass(kind, str) or hasattr(kind, "magnitude") and hasattr(kind, "units")
+
+
+def _holds_texts(value: Any) -> bool:
+    """True for a list, tuple or numpy ``str``/``object`` array holding, at any depth, a text
+    or a pint quantity: :func:`as_si` reads such a value element by element.
+
+    The types of a sequence's elements are collected in one pass at C speed
+    (``set(map(type, ...))``); only nested sequences are looked into, so that a list of plain
+    numbers costs no Python loop.
+    """
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind == "U":
+            return True
+        if value.dtype.kind != "O":
+            return False
+        items = value.ravel()
+    elif isinstance(value, (list, tuple)):
+        items = value
+    else:
+        return False
+    kinds = set(map(type, items))
+    if any(_is_text_or_quantity_type(k) for k in kinds):
+        return True
+    if not kinds & {list, tuple, np.ndarray}:
+        return False
+    return any(_holds_texts(v) for v in items if type(v) in (list, tuple, np.ndarray))
+
+
+def _quote_elements(value: Any, count: int) -> str:
+    """A list (or array) of values for a message, on one line; shortened past 100 characters."""
+    text = repr(value.tolist() if isinstance(value, np.ndarray) else value)
+    if len(text) > 100:
+        return f"{text[:60]}... ({count} elements)"
+    return text
+
+
+def _position(i: int, shape: tuple[int, ...]) -> str:
+    """Words for the element at flat index ``i``: ``its second element`` (one dimension),
+    ``its element [1][0]`` (more)."""
+    if len(shape) <= 1:
+        return f"its {_ordinal(i)} element"
+    return "its element " + "".join(f"[{int(j)}]" for j in np.unravel_index(i, shape))
+
+
+def _elements_si(value: Any, name: str, unit: str, limits: dict) -> np.ndarray:
+    """A list, tuple or array of texts, pint quantities and numbers as an SI float array.
+
+    Parameters
+    ----------
+    value : list, tuple or numpy.ndarray
+        The elements, nested for more dimensions (``[["1 um", "2 um"], ["3 um", "4 um"]]``).
+        A text is one value of the strict grammar (module docstring), a quantity is
+        converted to ``unit``, a number is in SI already.
+    name : str
+        Parameter name used in error messages.
+    unit : str
+        SI unit of the result (``""`` for plain numbers).
+    limits : dict
+        Valid range of every element, as for :func:`as_si`.
+
+    Returns
+    -------
+    numpy.ndarray
+        The elements in SI ``unit``, of the shape of ``value``.
+
+    Raises
+    ------
+    InputError
+        Naming the parameter, the element's position and its text, and what is wrong.
+    """
+    objs = np.asarray(value, dtype=object)      # texts and quantities are not sequences to it
+    flat = objs.ravel()
+    shown = _quote_elements(value, flat.size)
+    target = unit if unit not in ("",) else "dimensionless"
+    out = np.empty(flat.size)
+
+    def where(i: int) -> str:
+        v = flat[i]
+        text = _quote(v) if isinstance(v, str) else repr(v) if type(v) is float else str(v)
+        return f"{name} = {shown}: {_position(i, objs.shape)} {text}"
+
+    for i, v in enumerate(flat):            # the user's elements: a loop over texts is fine
+        if isinstance(v, str):
+            try:
+                out[i] = _read(v, unit)
+            except _Refusal as exc:
+                raise InputError(f"{where(i)} {exc}") from None
+            continue
+        if hasattr(v, "units") and hasattr(v, "magnitude"):
+            try:
+                v = v.to(target).magnitude
+            except Exception:
+                raise InputError(f"{where(i)} has the wrong dimension: expected a "
+                                 f"{_dimension_name(unit)} (e.g. '{_example(unit)}')") from None
+        if isinstance(v, (list, tuple, np.ndarray)) and np.ndim(v):
+            raise InputError(f"{where(i)} is not one value: give one value per element (rows "
+                             f"of one length for more dimensions)")
+        try:
+            x = np.asarray(v, dtype=float)
+        except (TypeError, ValueError):
+            raise InputError(f"{where(i)} is not a number: expected a "
+                             f"{_dimension_name(unit)} (e.g. '{_example(unit)}')") from None
+        if x.ndim:
+            raise InputError(f"{where(i)} is not one value: give one value per element (rows "
+                             f"of one length for more dimensions)")
+        out[i] = x
+    values = out.reshape(objs.shape)
+    _limits_check(values, where, name, unit, limits)
+    return values
+
+
 def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
           maximum: float | None = None, min_inclusive: bool = False,
           max_inclusive: bool = True, allow_nan: bool = False) -> np.ndarray | float:
@@ -528,11 +872,15 @@ def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
 
     Parameters
     ----------
-    value : float, array, str or pint.Quantity
+    value : float, array, str, pint.Quantity or a list of them
         A number or array is taken as already in SI ``unit``; text is one value of the strict
         grammar of the module docstring and must carry its unit (``"5 um"``) unless ``unit`` is
         dimensionless (then a plain number, ``"−0.7"``); a pint quantity is converted. A list
-        or a range in the text is refused (:func:`parse_values` reads those).
+        or a range in the text is refused (:func:`parse_values` reads those). A list or tuple
+        (nested for more dimensions) or a numpy ``str`` or ``object`` array that holds texts
+        or quantities (``["20 um", "50um"]``, ``["20 um", Q_(50, "um")]``) is read element by
+        element, each text one value of the grammar and each number in SI, into a float
+        array of its shape; an error names the element's position and its text.
     name : str
         Parameter name used in error messages (``tip_radius``).
     unit : str
@@ -548,11 +896,24 @@ def as_si(value: Any, name: str, unit: str, *, minimum: float | None = 0.0,
     -------
     float or numpy.ndarray
         The value in SI: a float for scalar input, an array otherwise.
+
+    Examples
+    --------
+    >>> as_si("5 um", "tip_radius", "m")
+    5e-06
+    >>> as_si(["20 um", "50um"], "tip_radius", "m")
+    array([2.e-05, 5.e-05])
     """
     if type(value) is float or type(value) is int:      # plain numbers: no pint, no arrays
         v = float(value)
         if _in_range(v, v, minimum, maximum, min_inclusive, max_inclusive):
             return v
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "UO":
+        value = value.item()                 # a 0-d array of a text: the text
+    if _holds_texts(value):
+        return _elements_si(value, name, unit,
+                            dict(minimum=minimum, maximum=maximum, min_inclusive=min_inclusive,
+                                 max_inclusive=max_inclusive, allow_nan=allow_nan))
     original = value
     if isinstance(value, str):
         try:
@@ -607,9 +968,27 @@ def lookup(table: dict, name: str, parameter: str):
                          f"{', '.join(table)}") from None
 
 
-def _limits_check(values: np.ndarray, parts: list[str], text: str, name: str, unit: str,
-                  limits: dict) -> None:
-    """Range-check the elements of a list; an error names the element and its text."""
+def _limits_check(values: np.ndarray, where, name: str, unit: str, limits: dict) -> None:
+    """Range-check the elements of a list; an error names the element and its text.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        The elements in SI, any shape.
+    where : callable
+        ``where(i)``: the start of the message for the element at flat index ``i``,
+        ``"NAME = TEXT: its second element '-2N'"``.
+    name, unit : str
+        Parameter name and SI unit.
+    limits : dict
+        ``minimum``, ``maximum``, ``min_inclusive``, ``max_inclusive``, ``allow_nan``, as for
+        :func:`check_array`.
+
+    Notes
+    -----
+    The array is checked at once (two reductions); only when that fails are its elements
+    checked one by one, to name the first one out of range.
+    """
     token = _VALIDATED.set(False)       # a boundary: it checks even inside validated()
     try:
         try:
@@ -617,13 +996,12 @@ def _limits_check(values: np.ndarray, parts: list[str], text: str, name: str, un
             return
         except InputError:
             pass
-        for i, v in enumerate(values):
+        for i, v in enumerate(values.ravel()):
             try:
                 check_array(v, name, unit, **limits)
             except InputError as exc:
                 msg = str(exc).split(" is ", 1)[1] if " is " in str(exc) else str(exc)
-                raise InputError(f"{name} = {_quote(text)}: its {_ordinal(i)} element "
-                                 f"{_quote(parts[i])} is {msg}") from None
+                raise InputError(f"{where(i)} is {msg}") from None
     finally:
         _VALIDATED.reset(token)
 
@@ -697,25 +1075,25 @@ def parse_list(text: str, name: str, unit: str, *, minimum: float | None = 0.0,
                     problem += (f"; if {_quote(text.strip())} is one number, use a decimal point: "
                                 f"'{text.strip().replace(',', '.')}'")
             raise InputError(f"{where} {_quote(part)} {problem}") from None
-    _limits_check(values, parts, text, name, unit,
+    _limits_check(values, lambda i: f"{name} = {_quote(text)}: its {_ordinal(i)} element "
+                  f"{_quote(parts[i])}", name, unit,
                   dict(minimum=minimum, maximum=maximum, min_inclusive=min_inclusive,
                        max_inclusive=max_inclusive, allow_nan=allow_nan))
     return values
 
 
 def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
-                log: bool | None = None, min_inclusive: bool = False,
+                log: bool | None = False, min_inclusive: bool = False,
                 minimum: float | None = 0.0, maximum: float | None = None,
                 max_inclusive: bool = True) -> np.ndarray:
     """Parse ``START:STOP[:COUNT[:lin|log]]`` (each with its unit) into an array of SI values.
 
     START and STOP are each one value of the strict grammar (module docstring), STOP > START;
     COUNT is a whole number (ASCII digits) from 2 to 10^8, ``default_count`` when it is left
-    out or empty (``0.01N:2N``, ``0.01N:2N::log``). A fourth field ``lin`` or ``log`` forces
-    the spacing. Without it the caller's ``log`` decides: True log spacing, False linear (the
-    conventions page's ``START:STOP:COUNT``), None (the default, kept for the callers that
-    rely on it) log spacing when START > 0 and STOP/START >= 100 (quantities spanning
-    decades), linear otherwise.
+    out or empty (``0.01N:2N``, ``0.01N:2N::log``). The spacing is linear
+    (``START:STOP:COUNT``, the conventions page, in every command) unless a fourth field says
+    ``log`` (``START:STOP:COUNT:log``: logarithmic, START > 0); the fourth field ``lin`` or
+    ``log`` decides over the caller's ``log``, which decides without it.
 
     Parameters
     ----------
@@ -727,8 +1105,9 @@ def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
         SI unit of the result.
     default_count : int
         COUNT when the text gives none.
-    log : bool or None
-        Force log (True) or linear (False) spacing; None decides from the span.
+    log : bool
+        Spacing without a fourth field: linear (False, the default) or logarithmic (True).
+        None, which used to choose log spacing over two decades, is read as False.
     min_inclusive : bool
         Whether START may be ``minimum`` (0: a depth, a work of adhesion); a log-spaced range
         needs START > 0 whatever the limits.
@@ -767,8 +1146,7 @@ def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
         log = parts[3] == "log"
     if not stop > start:
         raise InputError(f"{name} = {_quote(text)}: STOP must be larger than START")
-    if log is None:
-        log = start > 0 and stop / start >= 100
+    log = bool(log)                     # None (the old automatic choice) is linear
     if log and not start > 0:
         raise InputError(f"{name} = {_quote(text)}: a log-spaced range needs START > 0")
     if log:
@@ -790,7 +1168,7 @@ def _range_example(unit: str) -> str:
 
 
 def parse_values(text: str, name: str, unit: str, *, default_count: int = 50,
-                 log: bool | None = None, minimum: float | None = 0.0,
+                 log: bool | None = False, minimum: float | None = 0.0,
                  maximum: float | None = None, min_inclusive: bool = False,
                  max_inclusive: bool = True, allow_nan: bool = False) -> np.ndarray | float:
     """One value, a list or a range, as the text says: a range (:func:`parse_range`) when it
@@ -806,7 +1184,8 @@ def parse_values(text: str, name: str, unit: str, *, default_count: int = 50,
     unit : str
         SI unit of the result (``""`` for plain numbers).
     default_count, log
-        COUNT and spacing of a range, as for :func:`parse_range`.
+        COUNT and spacing of a range without a fourth field, as for :func:`parse_range`
+        (linear by default; ``START:STOP:COUNT:log`` is logarithmic whatever ``log`` says).
     minimum, maximum, min_inclusive, max_inclusive, allow_nan
         Valid range of every value, as for :func:`as_si` (``allow_nan`` does not apply to a
         range).

@@ -165,6 +165,13 @@ LIMITS: dict[str, Limit] = {limit.key: limit for limit in (
           "contact, which the fingerpad would not reach all of",
           "the scan is larger than the fingerpad's ridge contact: its long waviness is treated "
           "as reachable by one ridge plane", "scan_over_ridge_area", ">"),
+    Limit(1 << 30, "load_above_grip", "normal load on the fingerpad", "<= 50 N", 50.0,
+          "invalid", "Thesis Ch 1.2: tactile loads are 'in the order of several Newtons', as "
+          "opposed to grip, where loads up to 50 N may be applied; above that no fingerpad "
+          "bears the load and the fingerpad's contact law (Eq 3.2, inkpad areas near 1 N) is "
+          "far outside its data",
+          "normal load above 50 N: more than the grip loads a fingerpad bears (tactile loads "
+          "are a few newtons, Thesis Ch 1.2)", "fingerpad_load", ">"),
     Limit(256, "non_finite_input", "inputs", "finite", 0.0, "invalid",
           "Input check: a NaN or infinite input has no result (the pure functions give NaN)",
           "an input is not finite", "", "not finite"),

@@ -9,7 +9,7 @@ import re
 import numpy as np
 
 from ..friction import SHEAR_LAWS
-from ..units import InputError, as_si, parse_range, parse_values
+from ..units import InputError, as_si, parse_values
 
 __all__ = ["TactileParser", "add_calibration", "add_finger", "add_format", "add_law_parameters",
            "axis_values", "integer", "law_parameters", "quantity", "quantity_or_none",
@@ -92,21 +92,23 @@ def quantity_or_none(text: str | None, flag: str, unit: str, **limits):
     return None if text is None else as_si(text, flag, unit, **limits)
 
 
-def quantity_or_range(text: str, flag: str, unit: str, *, min_inclusive: bool = False):
-    """One quantity, or a range ``START:STOP:COUNT`` as an array.
+def quantity_or_range(text: str, flag: str, unit: str, *, min_inclusive: bool = False,
+                      **limits):
+    """One quantity (a float), or a list or a range as an array (conventions page: a range
+    ``START:STOP:COUNT`` is linear, ``START:STOP:COUNT:log`` logarithmic).
 
     Parameters
     ----------
     text : str
-        ``5um`` or ``1um:10mm:13``.
+        ``5um``, ``5um,10um`` or ``1um:10mm:13:log``.
     flag, unit : str
         As for :func:`quantity`.
     min_inclusive : bool
         Whether zero is a valid value (a depth at the surface).
+    **limits
+        ``minimum``, ``maximum``, ``max_inclusive`` as for :func:`tactile_friction.units.as_si`.
     """
-    if ":" in text:
-        return parse_range(text, flag, unit, min_inclusive=min_inclusive)
-    return as_si(text, flag, unit, min_inclusive=min_inclusive)
+    return parse_values(text, flag, unit, log=False, min_inclusive=min_inclusive, **limits)
 
 
 def axis_values(text: str, flag: str, unit: str, log: bool) -> np.ndarray:
@@ -119,12 +121,13 @@ def axis_values(text: str, flag: str, unit: str, log: bool) -> np.ndarray:
     flag, unit : str
         As for :func:`quantity`.
     log : bool
-        Log-space a range.
+        Log-space a range whose text does not say ``:lin`` (``sweep --log``); otherwise a
+        range is linear unless it ends in ``:log`` (conventions page).
     """
     zero_ok = unit in ("", "N/m", "AU")         # W12 = 0 (cleaned skin), a reading of 0 AU
     # a range, a list (every element with its unit), or one value: the strict grammar of
     # the conventions page (units.parse_values)
-    return np.atleast_1d(parse_values(text, flag, unit, log=True if log else None,
+    return np.atleast_1d(parse_values(text, flag, unit, log=bool(log),
                                       min_inclusive=zero_ok)).astype(float)
 
 
@@ -139,8 +142,8 @@ def add_format(parser, choices=("table", "json")) -> None:
         The formats the command writes.
     """
     parser.add_argument("--format", choices=choices, default="table",
-                        help="output format (default: table); JSON is SI and carries 'version' "
-                             "and 'command'")
+                        help="output format, one of %(choices)s (default: %(default)s); json is "
+                             "standard JSON in SI units with 'version' and 'command'")
 
 
 def add_finger(parser) -> None:
@@ -152,8 +155,9 @@ def add_finger(parser) -> None:
         The command's parser.
     """
     parser.add_argument("--finger", default="thesis-index", metavar="PRESET|FILE",
-                        help="fingerpad preset (default thesis-index) or a finger file (.toml) "
-                             "from tactile finger-profile")
+                        help="the finger's geometry: a preset name (see tactile presets) or a "
+                             "finger file (.toml) from tactile finger-profile "
+                             "(default: %(default)s)")
 
 
 def add_calibration(parser) -> None:
@@ -165,12 +169,35 @@ def add_calibration(parser) -> None:
         The command's parser.
     """
     parser.add_argument("--calibration", metavar="FILE.json",
-                        help="calibration from 'tactile fit --output' (default: the law with the "
-                             "lowest leave-one-out error on the thesis's dry-skin textures)")
+                        help="a calibration file (JSON) from 'tactile fit --output' (default: the "
+                             "law with the lowest leave-one-out error on the thesis's dry-skin "
+                             "textures)")
 
 
 def _flag(name: str) -> str:
     return "--" + name.replace("_", "-")
+
+
+def _first_sentence(doc: str) -> str:
+    """The first sentence of a docstring, on one line and without its full stop."""
+    text = " ".join(doc.split("\n\n")[0].split())
+    match = re.match(r"(.+?)\.(\s|$)", text)
+    return match.group(1) if match else text
+
+
+def _law_parameter_help(parameter) -> str:
+    """The help of a law parameter's flag: its unit (or plain number), the laws that take it
+    and, where the law has one, its default."""
+    laws = [name for name, cls in SHEAR_LAWS.items()
+            if any(q.name == parameter.name for q in cls.PARAMETERS)]
+    unit = f"[{parameter.unit}]" if parameter.unit else "(plain number)"
+    text = f"{parameter.description} {unit}, for --shear-law {' or '.join(laws)}"
+    defaults = {SHEAR_LAWS[name].__dataclass_fields__[parameter.name].default for name in laws}
+    if len(defaults) == 1 and dataclasses.MISSING not in defaults:
+        text += f" (default: {defaults.pop():.4g}{' ' + parameter.unit if parameter.unit else ''})"
+    else:
+        text += " (required by the law)"
+    return text.replace("%", "%%")
 
 
 def add_law_parameters(parser) -> None:
@@ -184,17 +211,18 @@ def add_law_parameters(parser) -> None:
         The command's parser.
     """
     parser.add_argument("--shear-law", choices=tuple(SHEAR_LAWS),
-                        help="shear-strength law: " + "; ".join(
-                            f"{name}: {cls.__doc__.splitlines()[0]}"
-                            for name, cls in SHEAR_LAWS.items()))
+                        help="interfacial shear-strength law, a choice (default: the law of "
+                             "the calibration, --calibration or the shipped one): " + "; ".join(
+                                 f"{name}: {_first_sentence(cls.__doc__)}"
+                                 for name, cls in SHEAR_LAWS.items()).replace("%", "%%"))
     seen = {"shear_strength"}
-    for name, cls in SHEAR_LAWS.items():
+    for cls in SHEAR_LAWS.values():
         for p in cls.PARAMETERS:
             if p.name in seen:
                 continue
             seen.add(p.name)
             parser.add_argument(_flag(p.name), metavar="QUANTITY" if p.unit else "NUMBER",
-                                help=f"{p.description} [{p.unit or '-'}] ({name} law)")
+                                help=_law_parameter_help(p))
 
 
 def law_parameters(args) -> dict:
@@ -213,7 +241,7 @@ def law_parameters(args) -> dict:
         if given:
             raise InputError(f"{', '.join(_flag(k) for k in given)} needs --shear-law")
         return {}
-    own = {p.name for p in SHEAR_LAWS[args.shear_law].PARAMETERS}
+    own = [p.name for p in SHEAR_LAWS[args.shear_law].PARAMETERS]
     foreign = [k for k in given if k not in own]
     if foreign:
         raise InputError(f"{', '.join(_flag(k) for k in foreign)} is not a parameter of the "
@@ -224,7 +252,8 @@ def law_parameters(args) -> dict:
     if missing:
         raise InputError(f"--shear-law {args.shear_law} needs "
                          f"{', '.join(_flag(k) for k in missing)}")
-    return {k: as_si(text, _flag(k), p.unit, min_inclusive=p.min_inclusive)
+    # one value, a list or a range (conventions page), each in SI
+    return {k: parse_values(text, _flag(k), p.unit, log=False, min_inclusive=p.min_inclusive)
             for k, (p, text) in given.items()}
 
 
@@ -246,9 +275,10 @@ def add_skin_state(parser, default: str | None = "normal") -> None:
     """
     parser.add_argument("--skin", default=default, metavar="STATE",
                         help=SKIN_STATE_HELP + ("" if default is None else
-                                                f" (default {default})"))
+                                                " (default: %(default)s)"))
     parser.add_argument("--hydration", metavar="READING",
-                        help="Corneometer reading overriding the state's, e.g. 97AU")
+                        help="Corneometer reading [AU] overriding the state's, e.g. 97AU "
+                             "(default: the state's reading)")
 
 
 def hydration_of(args):

@@ -12,6 +12,7 @@ import contextvars
 import errno
 import json
 import math
+import os
 import shlex
 import sys
 from collections.abc import Sequence
@@ -24,7 +25,7 @@ from .. import __version__
 from ..fileio import MANIFEST, write_atomic
 from ..units import InputError
 
-__all__ = ["OutputPolicy", "captured_streams", "check_output", "current_policy", "emit_json",
+__all__ = ["OutputPolicy", "captured_streams", "check_output", "columns", "current_policy", "emit_json",
            "format_quantity", "jsonable", "number", "output_policy", "provenance",
            "provenance_comment", "reset_output_policy", "stderr", "stdout", "table",
            "use_agg_backend", "write_file", "write_json_file", "written_by_tactile"]
@@ -319,6 +320,26 @@ def number(value, spec: str = ".4g") -> str:
     return format(v, spec) if math.isfinite(v) else "n/a"
 
 
+def columns(cols: list[tuple[str, list[str]]], indent: str = "  ") -> str:
+    """Aligned columns under their headers: ``cols`` is ``[(header, cells), ...]``, every
+    column with one cell per row; numbers are right-aligned, so is every column.
+
+    Parameters
+    ----------
+    cols : list of (str, list of str)
+        The columns.
+    indent : str
+        What each line starts with.
+    """
+    widths = [max([len(h), *map(len, cells)]) for h, cells in cols]
+    lines = [indent + "  ".join(f"{h:>{w}}" for (h, _), w in zip(cols, widths, strict=True))]
+    n = len(cols[0][1]) if cols else 0
+    for i in range(n):
+        lines.append(indent + "  ".join(f"{cells[i]:>{w}}"
+                                        for (_, cells), w in zip(cols, widths, strict=True)))
+    return "\n".join(lines)
+
+
 def table(rows: list[tuple[str, str]], title: str = "") -> str:
     """Two aligned columns (name, value) under an optional title line.
 
@@ -336,7 +357,12 @@ def table(rows: list[tuple[str, str]], title: str = "") -> str:
 
 
 def use_agg_backend() -> None:
-    """Draw with matplotlib's file-only Agg backend (no display is needed or opened)."""
-    import matplotlib
+    """Draw with matplotlib's file-only Agg backend (no display is needed or opened).
 
-    matplotlib.use("Agg")
+    Matplotlib is not imported for this (a command that draws nothing never loads it): when it
+    is not loaded yet, ``MPLBACKEND`` tells it the backend to take on import.
+    """
+    if "matplotlib" in sys.modules:
+        sys.modules["matplotlib"].use("Agg")
+    else:
+        os.environ["MPLBACKEND"] = "Agg"

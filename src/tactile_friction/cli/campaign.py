@@ -22,18 +22,19 @@ __all__ = ["add_parsers", "run_campaign_add", "run_campaign_export", "run_campai
            "run_campaign_report", "run_campaign_set", "run_campaign_variation"]
 
 _CONDITION_HELP = {
-    "subject": ("NAME", "who the finger belongs to (any name)"),
-    "digit": ("DIGIT", "the digit: index, middle, ring, little or thumb (Paper E Sec 3.2)"),
-    "sample": ("NAME", "the sample touched; a texture preset name (R5-L50 ...) links the "
-                       "texture, its spacing and the model"),
-    "skin": ("STATE", "skin state: cleaned, normal, damp or hydrated (Paper E Sec 3.1)"),
-    "hydration": ("AU", "Corneometer reading, e.g. 42AU (else the recording's hydration "
-                        "column, if any)"),
+    "subject": ("NAME", "who the finger belongs to, any name, e.g. S1"),
+    "digit": ("DIGIT", "the digit, a choice: index, middle, ring, little or thumb (Paper E Sec "
+                       "3.2)"),
+    "sample": ("NAME", "the sample touched, any name; a texture preset name (R5-L50 ...) links "
+                       "the texture, its spacing and the model"),
+    "skin": ("STATE", "skin state, a choice: cleaned, normal, damp or hydrated (Paper E Sec 3.1)"),
+    "hydration": ("AU", "Corneometer reading [AU], e.g. 42AU (default: the recording's "
+                        "hydration column, if any)"),
     "orientation": ("ANGLE", "finger orientation, 0deg (pad) to 80deg (tip), e.g. 30deg "
                              "(Paper E Sec 3.3)"),
     "load": ("FORCE", "nominal normal load of the condition, e.g. 1N (Paper E Sec 3.4)"),
-    "repeat": ("N", "repeat number 1, 2, ... (Paper E Sec 3.6)"),
-    "day": ("YYYY-MM-DD", "day of the measurement"),
+    "repeat": ("N", "repeat number, a whole number 1, 2, ... (Paper E Sec 3.6)"),
+    "day": ("YYYY-MM-DD", "day of the measurement, a date, e.g. 2026-03-14"),
     "speed": ("SPEED", "sliding speed, e.g. 10mm/s, when the recording has no position column "
                        "(for the texture fundamental v/lambda)"),
 }
@@ -516,8 +517,10 @@ def _arrow_table(frame):
     return pa.Table.from_arrays(columns, schema=pa.schema(fields))
 
 
-def _add_conditions(parser) -> None:
+def _add_conditions(parser, *, changing: bool = False) -> None:
     for name, (metavar, text) in _CONDITION_HELP.items():
+        if changing:                    # campaign set: a condition not given is left as it is
+            text = text.split(" (default:")[0]
         flags = [f"--{name}"] + (["--normal-load"] if name == "load" else [])
         parser.add_argument(*flags, dest=name, metavar=metavar, help=text)
 
@@ -542,6 +545,7 @@ def add_parsers(sub) -> None:
     from .measurement import add_analysis_options, add_reader_options
 
     fmt = argparse.RawDescriptionHelpFormatter
+    store_help = "the campaign store, an SQLite file (made by tactile campaign add)"
     camp = sub.add_parser(
         "campaign", help="a measurement campaign's results store (SQLite) and its analyses",
         description="Keep every analysed stroke of a campaign with its conditions in one "
@@ -549,7 +553,7 @@ def add_parsers(sub) -> None:
         epilog="Examples:\n  tactile campaign add lab.db day1/*.csv --subject S1 --digit index "
                "--sample R5-L50 --skin normal --load 1N --towards=-x\n"
                "  tactile campaign report lab.db --by sample,skin --predict\n"
-               "  tactile campaign variation lab.db --output variation/")
+               "  tactile campaign variation lab.db --output variation")
     camp.set_defaults(help_parser=camp)
     cs = camp.add_subparsers(dest="campaign_command", metavar="SUBCOMMAND")
 
@@ -560,19 +564,25 @@ def add_parsers(sub) -> None:
                     "one transaction: all files or none. A file whose content is already in "
                     "the store is skipped and named. The store is created if needed.",
         formatter_class=fmt,
-        epilog="Examples:\n  tactile campaign add lab.db rec1.csv rec2.csv --subject S1 "
-               "--digit index --sample R5-L50 --skin normal --load 1N --repeat 1 "
-               "--day 2026-03-14\n"
-               "  tactile campaign add lab.db day2/*.csv --metadata day2/conditions.csv")
-    add.add_argument("store", metavar="DB", help="the campaign store (an SQLite file)")
-    add.add_argument("files", nargs="+", metavar="FILE", help="recordings (CSV)")
+        epilog="Examples:\n"
+               "  tactile simulate --output rec1.csv --seed 1\n"
+               "  tactile campaign add lab.db rec1.csv --subject S1 --digit index --sample R5-L50 "
+               "--skin normal --load 1N --repeat 1 --day 2026-03-14 --towards=-x\n"
+               "  tactile campaign add lab.db day2/*.csv --metadata day2-conditions.csv "
+               "--towards=-x")
+    add.add_argument("store", metavar="DB",
+                     help="the campaign store, an SQLite file (created if it does not exist)")
+    add.add_argument("files", nargs="+", metavar="FILE",
+                     help="recordings: CSV files with time, Fx, Fy, Fz columns and their units in "
+                          "the header, as tactile analyze reads them")
     _add_conditions(add)
     add.add_argument("--metadata", metavar="CSV",
                      help="a table with a 'file' column (paths as given or base names) and "
                           "condition columns (subject, digit, 'load [N]' ...)")
     add_analysis_options(add)
     add_reader_options(add)
-    add.add_argument("--progress", action="store_true", help="always show the progress bar")
+    add.add_argument("--progress", action="store_true",
+                     help="show the progress bar even when stderr is not a terminal")
     add_format(add)
     add.set_defaults(run=run_campaign_add)
 
@@ -580,19 +590,26 @@ def add_parsers(sub) -> None:
         "set", help="change the conditions of recordings already in the store",
         description="Change conditions of stored recordings (found by the content of FILE, "
                     "else by its stored path or base name); the stroke features that depend "
-                    "on the sample or speed are updated with them.", formatter_class=fmt,
-        epilog="Example:\n  tactile campaign set lab.db rec1.csv --sample R2-L20 --skin damp")
-    st.add_argument("store", metavar="DB")
-    st.add_argument("files", nargs="+", metavar="FILE")
-    _add_conditions(st)
+                    "on the sample or speed are updated with them. A condition not given is "
+                    "left as it is.", formatter_class=fmt,
+        epilog="Examples:\n"
+               "  tactile campaign set lab.db rec1.csv --sample R2-L20 --skin damp\n"
+               "  tactile campaign set lab.db rec1.csv --hydration 97AU --repeat 2")
+    st.add_argument("store", metavar="DB", help=store_help)
+    st.add_argument("files", nargs="+", metavar="FILE",
+                    help="recordings in the store: a file as added, or its stored path or base "
+                         "name")
+    _add_conditions(st, changing=True)
     add_format(st)
     st.set_defaults(run=run_campaign_set)
 
-    ls = cs.add_parser("list", help="the recordings of the store with their conditions",
-                       formatter_class=fmt,
-                       epilog="Examples:\n  tactile campaign list lab.db\n"
-                              "  tactile campaign list lab.db --format csv > recordings.csv")
-    ls.add_argument("store", metavar="DB")
+    ls = cs.add_parser(
+        "list", help="the recordings of the store with their conditions",
+        description="One row per recording of the store: its path, strokes, mean mu and "
+                    "conditions (SI in JSON and CSV).", formatter_class=fmt,
+        epilog="Examples:\n  tactile campaign list lab.db\n"
+               "  tactile campaign list lab.db --format csv")
+    ls.add_argument("store", metavar="DB", help=store_help)
     add_format(ls, choices=("table", "json", "csv"))
     ls.set_defaults(run=run_campaign_list)
 
@@ -603,11 +620,11 @@ def add_parsers(sub) -> None:
                     "(Paper E Sec 3). Hydration groups are 10 AU bins.", formatter_class=fmt,
         epilog="Examples:\n  tactile campaign report lab.db --by sample,skin\n"
                "  tactile campaign report lab.db --by digit --population-sd --format json\n"
-               "  tactile campaign report lab.db --by sample,skin --predict --output report/")
-    rp.add_argument("store", metavar="DB")
+               "  tactile campaign report lab.db --by sample,skin --predict --output report")
+    rp.add_argument("store", metavar="DB", help=store_help)
     rp.add_argument("--by", required=True, metavar="FACTOR[,FACTOR...]",
-                    help="subject, digit, sample, skin, hydration, orientation, load, repeat, "
-                         "day, direction")
+                    help="factors to group by (required): subject, digit, sample, skin, "
+                         "hydration, orientation, load, repeat, day, direction")
     _add_select(rp)
     rp.add_argument("--population-sd", action="store_true",
                     help="population SDs (divide by n, Paper E Eq 3) instead of sample SDs")
@@ -615,7 +632,8 @@ def add_parsers(sub) -> None:
                     help="add the shipped model's mu per sample and skin state and the "
                          "residual in measured SDs")
     rp.add_argument("--output", metavar="DIR",
-                    help="write groups.csv, report.json, report.html and plots (one set)")
+                    help="folder to write groups.csv, report.json, report.html and plots into "
+                         "(one set)")
     add_format(rp)
     rp.set_defaults(run=run_campaign_report)
 
@@ -626,21 +644,26 @@ def add_parsers(sub) -> None:
                     "10) and the correlation of mu with the hydration reading.",
         formatter_class=fmt,
         epilog="Examples:\n  tactile campaign variation lab.db\n"
-               "  tactile campaign variation lab.db --factors subject,digit,day --output var/")
-    va.add_argument("store", metavar="DB")
+               "  tactile campaign variation lab.db --factors subject,digit,day --output var")
+    va.add_argument("store", metavar="DB", help=store_help)
     va.add_argument("--factors", metavar="FACTOR[,FACTOR...]",
-                    help="factors of the decomposition (default: every recorded categorical "
-                         "factor with two or more levels)")
+                    help="factors of the decomposition, e.g. subject,digit,day (default: every "
+                         "recorded categorical factor with two or more levels)")
     _add_select(va)
-    va.add_argument("--output", metavar="DIR", help="write variation.json and the plots")
+    va.add_argument("--output", metavar="DIR",
+                    help="folder to write variation.json and the plots into")
     add_format(va)
     va.set_defaults(run=run_campaign_variation)
 
-    ex = cs.add_parser("export", help="every stroke with its conditions, as Parquet or CSV",
-                       formatter_class=fmt,
-                       epilog="Examples:\n  tactile campaign export lab.db --output strokes."
-                              "parquet\n  tactile campaign export lab.db --output strokes.csv")
-    ex.add_argument("store", metavar="DB")
-    ex.add_argument("--output", required=True, metavar="FILE.parquet|FILE.csv")
+    ex = cs.add_parser(
+        "export", help="every stroke with its conditions, as Parquet or CSV",
+        description="Every stroke of the store with its recording's conditions, in SI, as one "
+                    "table: Parquet or CSV by the suffix of --output, written whole or not at "
+                    "all.", formatter_class=fmt,
+        epilog="Examples:\n  tactile campaign export lab.db --output strokes.parquet\n"
+               "  tactile campaign export lab.db --output strokes.csv")
+    ex.add_argument("store", metavar="DB", help=store_help)
+    ex.add_argument("--output", required=True, metavar="FILE.parquet|FILE.csv",
+                    help="the table to write (required): .parquet or .csv")
     add_format(ex)
     ex.set_defaults(run=run_campaign_export)

@@ -399,20 +399,28 @@ def add_analysis_options(parser) -> None:
         The command's parser.
     """
     parser.add_argument("--towards", choices=("+x", "-x", "+y", "-y"),
-                        help="sensor axis the finger moves along towards the body, written with '=': "
-                             "--towards=-x (else the direction is 'unknown')")
+                        help="sensor axis the finger moves along towards the body, a choice "
+                             "written with '=': --towards=-x (default: the direction is "
+                             "'unknown')")
     parser.add_argument("--min-normal-load", default="0.1N", metavar="FORCE",
-                        help="samples below are excluded (default 0.1N)")
+                        help="samples with Fz below this force are left out, e.g. 50mN "
+                             "(default: %(default)s)")
     parser.add_argument("--steady-trim", default="0.25", metavar="FRACTION",
-                        help="fraction of each stroke left out at each end (default 0.25)")
-    parser.add_argument("--min-stroke-duration", default="0.3s", metavar="TIME")
+                        help="fraction of each stroke's duration left out at each end as "
+                             "transient, a plain number from 0 to 0.5 (default: %(default)s)")
+    parser.add_argument("--min-stroke-duration", default="0.3s", metavar="TIME",
+                        help="shorter runs of sliding are not strokes, e.g. 500ms "
+                             "(default: %(default)s)")
     parser.add_argument("--stick-slip-min-drop", default="0.03", metavar="MU",
-                        help="smallest drop of mu counted as a slip (default 0.03)")
-    parser.add_argument("--stick-slip-min-events", default=3,
+                        help="smallest drop of mu counted as a slip, a plain number "
+                             "(default: %(default)s)")
+    parser.add_argument("--stick-slip-min-events", default=3, metavar="N",
                         type=integer("--stick-slip-min-events", 2, 10**6),
-                        help="fewest regular slips that make a stroke stick-slip (default 3)")
+                        help="fewest regular slips that make a stroke stick-slip, a whole "
+                             "number of at least 2 (default: %(default)s)")
     parser.add_argument("--adhesion-force", metavar="FORCE",
-                        help="predicted adhesion force: also report mu_real (Eq 4.3)")
+                        help="predicted adhesion force, e.g. 0.1N: also report mu_real = "
+                             "mu / (1 + F_adh / Fz) (Eq 4.3)")
 
 
 def add_reader_options(parser) -> None:
@@ -423,30 +431,41 @@ def add_reader_options(parser) -> None:
     parser : argparse.ArgumentParser
         The command's parser.
     """
-    parser.add_argument("--delimiter", help="column separator (default: detected)")
-    parser.add_argument("--time-column", default="time")
-    parser.add_argument("--fx-column", default="Fx")
-    parser.add_argument("--fy-column", default="Fy")
-    parser.add_argument("--fz-column", default="Fz")
-    parser.add_argument("--position-column", help="optional position column (default: 'position' "
-                                                      "if present)")
-    parser.add_argument("--force-unit", help="unit of the force columns, e.g. mN (takes "
-                                             "precedence over the header's, with a warning "
-                                             "where they differ)")
-    parser.add_argument("--time-unit", help="unit of the time column, e.g. ms (takes precedence "
-                                            "over the header's)")
-    parser.add_argument("--position-unit", help="unit of the position column, e.g. mm")
+    parser.add_argument("--delimiter", metavar="CHAR",
+                        help="column separator, e.g. ';' (default: detected from the header)")
+    parser.add_argument("--time-column", default="time", metavar="NAME",
+                        help="header name of the time column (default: %(default)s)")
+    parser.add_argument("--fx-column", default="Fx", metavar="NAME",
+                        help="header name of the tangential force along x (default: "
+                             "%(default)s)")
+    parser.add_argument("--fy-column", default="Fy", metavar="NAME",
+                        help="header name of the tangential force along y (default: "
+                             "%(default)s)")
+    parser.add_argument("--fz-column", default="Fz", metavar="NAME",
+                        help="header name of the normal force (default: %(default)s)")
+    parser.add_argument("--position-column", metavar="NAME",
+                        help="header name of an optional position column (default: 'position' "
+                             "if present)")
+    parser.add_argument("--force-unit", metavar="UNIT",
+                        help="unit of the force columns, e.g. mN (default: the header's; given, "
+                             "it takes precedence, with a warning where they differ)")
+    parser.add_argument("--time-unit", metavar="UNIT",
+                        help="unit of the time column, e.g. ms (default: the header's; given, "
+                             "it takes precedence)")
+    parser.add_argument("--position-unit", metavar="UNIT",
+                        help="unit of the position column, e.g. mm (default: the header's)")
     parser.add_argument("--allow-gaps", action="store_true",
                         help="read gaps longer than --fill-gaps as they are, with a warning, "
                              "instead of failing")
     parser.add_argument("--fill-gaps", default="5", metavar="N",
                         help="fill gaps of up to N sampling periods (dropped samples) by linear "
-                             "interpolation, with a warning (default 5; 0 fills none)")
+                             "interpolation, with a warning; a plain number from 0 to 1000 "
+                             "(default: %(default)s; 0 fills none)")
     parser.add_argument("--normal-force-sign", choices=("auto", "positive", "negative"),
                         default="auto",
-                        help="sign of Fz under load: negative flips it (a compression-negative "
-                             "sensor); auto flips it, with a warning, when the loaded part is "
-                             "negative (default auto)")
+                        help="sign of Fz under load, a choice: negative flips it (a "
+                             "compression-negative sensor); auto flips it, with a warning, when "
+                             "the loaded part is negative (default: %(default)s)")
     parser.add_argument("--tare", action="store_true",
                         help="subtract the unloaded reading of Fx, Fy, Fz (the finger off the "
                              "sensor at the start or end of the recording)")
@@ -454,8 +473,8 @@ def add_reader_options(parser) -> None:
                         help="leave out rows with an empty or non-numeric cell or cells beyond "
                              "the header, with a warning counting them")
     parser.add_argument("--decimal", choices=(".", ","),
-                        help="decimal mark (default: a decimal comma is detected with ';' or "
-                             "tab separators)")
+                        help="decimal mark, a choice (default: a decimal comma is detected with "
+                             "';' or tab separators)")
     parser.add_argument("--allow-saturation", action="store_true",
                         help="warn about saturated samples instead of failing")
 
@@ -468,43 +487,73 @@ def add_parsers(sub) -> None:
     sub : argparse._SubParsersAction
         The subcommands of the ``tactile`` parser.
     """
+    import argparse
+
+    fmt = argparse.RawDescriptionHelpFormatter
     an = sub.add_parser(
         "analyze", help="load-cell recordings -> coefficients of friction per stroke",
         description="Read recordings (CSV: time, Fx, Fy, Fz with units in the header), split "
                     "them into strokes, leave out start and end transients and report per stroke "
                     "mu (Eq 4.1, 2.1), Fz, the peak mu, dmu/dt and stick-slip; per file the mean "
                     "and population SD (Paper E Eq 3); over three or more files the trend over "
-                    "repeats. Inputs are only read; outputs are written whole or not at all.")
-    an.add_argument("files", nargs="+", metavar="FILE")
+                    "repeats. Inputs are only read; outputs are written whole or not at all.",
+        formatter_class=fmt,
+        epilog="Examples:\n"
+               "  tactile simulate --output rec.csv --seed 1\n"
+               "  tactile analyze rec.csv --towards=-x\n"
+               "  tactile analyze rec.csv --towards=-x --direction towards --output analysis")
+    an.add_argument("files", nargs="+", metavar="FILE",
+                    help="recordings: CSV files with time, Fx, Fy, Fz columns and their units "
+                         "in the header, e.g. 'Fz [N]'")
     an.add_argument("--output", metavar="DIR",
-                    help="write strokes.csv, analysis.json and a plot of mu(t) per file")
-    an.add_argument("--format", choices=("table", "json", "csv"), default="table")
+                    help="folder to write strokes.csv, analysis.json and a plot of mu(t) per "
+                         "file into")
+    an.add_argument("--format", choices=("table", "json", "csv"), default="table",
+                    help="output format, a choice: json is SI with 'version' and 'command', "
+                         "csv one row per stroke (default: %(default)s)")
     an.add_argument("--direction", choices=("all", "towards", "away"), default="all",
-                    help="keep only strokes of one direction (Paper E uses 'towards')")
+                    help="keep only strokes of one direction, a choice (Paper E uses "
+                         "'towards'; default: %(default)s)")
     add_analysis_options(an)
     add_reader_options(an)
-    an.add_argument("--progress", action="store_true", help="always show the progress bar")
+    an.add_argument("--progress", action="store_true",
+                    help="show the progress bar even when stderr is not a terminal")
     an.set_defaults(run=run_analyze)
 
     fp = sub.add_parser(
         "finger-profile", help="inkpad prints and replica widths -> a finger file",
         description="Fit the inkpad law A0 = c F^n (Ch 3.2.1: n -> alpha = 2/n - 3, E*(1 N), C0, "
                     "with standard errors) and the ridge density and half-width from replica "
-                    "ridge and furrow widths; write a finger file for tactile predict --finger.")
-    fp.add_argument("--inkpad", metavar="FILE", help="CSV with columns 'load [N]' and "
-                                                     "'area [mm^2]'")
+                    "ridge and furrow widths; write a finger file for tactile predict --finger.",
+        formatter_class=fmt,
+        epilog="Examples:\n"
+               "  tactile finger-profile --ridge-widths 300um,350um,400um --furrow-widths "
+               "210um,245um,280um --output me.toml\n"
+               "  tactile finger-profile --inkpad prints.csv --finger-radius 10mm --name S1-index "
+               "--output s1.toml\n"
+               "  tactile predict --texture R5-L50 --finger me.toml")
+    fp.add_argument("--inkpad", metavar="FILE",
+                    help="CSV of inkpad prints with columns 'load [N]' and 'area [mm^2]' (any "
+                         "force and area units)")
     fp.add_argument("--finger-radius", default="11mm", metavar="LENGTH",
-                    help="radius of curvature of the fingerpad (default 11mm)")
+                    help="radius of curvature of the fingerpad, e.g. 9mm (default: "
+                         "%(default)s)")
     fp.add_argument("--ridge-widths", metavar="LIST|FILE",
-                    help="'300um,350um,400um' or a CSV with a 'ridge [um]' column")
+                    help="ridge widths of a replica: a list with units, '300um,350um,400um', "
+                         "or a CSV with a 'ridge [um]' column")
     fp.add_argument("--furrow-widths", metavar="LIST|FILE",
-                    help="'210um,245um,280um' or a CSV with a 'furrow [um]' column")
-    fp.add_argument("--micro-coefficient", default="5000",
-                    help="stratum-corneum C_i in SI (default 5000, Paper C Table 3)")
-    fp.add_argument("--micro-exponent", default="-0.7",
-                    help="stratum-corneum exponent gamma (default -0.7)")
-    fp.add_argument("--name", default="my-finger")
-    fp.add_argument("--output", metavar="FILE.toml", help="write the finger file")
+                    help="furrow widths of a replica: a list with units, '210um,245um,280um', "
+                         "or a CSV with a 'furrow [um]' column")
+    fp.add_argument("--micro-coefficient", default="5000", metavar="NUMBER",
+                    help="stratum-corneum C_i of E* = C_i a^gamma, a plain number in SI "
+                         "(Pa m^-gamma; default: %(default)s, Paper C Table 3)")
+    fp.add_argument("--micro-exponent", default="-0.7", metavar="NUMBER",
+                    help="stratum-corneum exponent gamma, a plain number from -3 to 3 "
+                         "(default: %(default)s)")
+    fp.add_argument("--name", default="my-finger", metavar="NAME",
+                    help="name recorded in the finger file (default: %(default)s)")
+    fp.add_argument("--output", metavar="FILE.toml",
+                    help="write the finger file (for --finger of predict, sweep, design ...)")
     add_format(fp)
     fp.set_defaults(run=run_finger_profile)
 
@@ -512,33 +561,68 @@ def add_parsers(sub) -> None:
         "indentation", help="load-displacement curve -> reduced modulus at a length scale",
         description="Oliver-Pharr modulus from the unloading slope (Paper B Eq 7) and a Hertz "
                     "fit of the loading curve, at the length scale of the tip (Eq 8-9), placed "
-                    "against E*_eff(a).")
-    ind.add_argument("file", metavar="FILE", help="CSV with 'depth [um]' and 'load [mN]'")
-    ind.add_argument("--tip", choices=("sphere", "cone", "berkovich"), default="sphere")
-    ind.add_argument("--tip-radius", metavar="LENGTH")
-    ind.add_argument("--half-angle", metavar="ANGLE", help="cone half-angle, e.g. 45deg")
-    ind.add_argument("--depth-column", default="depth")
-    ind.add_argument("--load-column", default="load")
-    ind.add_argument("--unload-fraction", type=float, default=0.25,
-                     help="top fraction of the unloading curve for the slope (default 0.25)")
-    ind.add_argument("--skin-preset", default="forearm-dry")
+                    "against E*_eff(a).",
+        formatter_class=fmt,
+        epilog="Examples:\n"
+               "  tactile indentation curve.csv --tip sphere --tip-radius 500um\n"
+               "  tactile indentation curve.csv --tip cone --half-angle 70.3deg --format json\n"
+               "  tactile indentation curve.csv --tip berkovich --skin-preset forearm-wet")
+    ind.add_argument("file", metavar="FILE",
+                     help="the curve: a CSV with depth and load columns and their units in the "
+                          "header, e.g. 'depth [um]' and 'load [mN]'")
+    ind.add_argument("--tip", choices=("sphere", "cone", "berkovich"), default="sphere",
+                     help="indenter shape, a choice: sphere needs --tip-radius, cone "
+                          "--half-angle (default: %(default)s)")
+    ind.add_argument("--tip-radius", metavar="LENGTH",
+                     help="radius of a spherical tip, e.g. 500um (required with --tip sphere)")
+    ind.add_argument("--half-angle", metavar="ANGLE",
+                     help="cone half-angle, e.g. 45deg (required with --tip cone)")
+    ind.add_argument("--depth-column", default="depth", metavar="NAME",
+                     help="header name of the depth column (default: %(default)s)")
+    ind.add_argument("--load-column", default="load", metavar="NAME",
+                     help="header name of the load column (default: %(default)s)")
+    ind.add_argument("--unload-fraction", type=float, default=0.25, metavar="FRACTION",
+                     help="top fraction of the unloading curve fitted for the slope, a plain "
+                          "number (default: %(default)s)")
+    ind.add_argument("--skin-preset", default="forearm-dry", metavar="PRESET",
+                     help="layered skin the result is set against: forearm-dry or forearm-wet "
+                          "(default: %(default)s)")
     add_format(ind)
     ind.set_defaults(run=run_indentation)
 
-    si = sub.add_parser("simulate", help="write a simulated recording with its ground truth")
-    si.add_argument("--output", required=True, metavar="FILE.csv")
-    si.add_argument("--strokes", type=integer("--strokes", 1, 10**6), default=None,
-                    help="number of strokes (default 10; not with --duration)")
+    si = sub.add_parser(
+        "simulate", help="write a simulated recording with its ground truth",
+        description="Write a load-cell recording (CSV: time, Fx, Fy, Fz, position) of a finger "
+                    "stroking back and forth, with noise, static peaks and chosen stick-slip "
+                    "strokes, and its ground truth beside it (FILE.truth.json): input for "
+                    "tactile analyze and tactile campaign add.",
+        formatter_class=fmt,
+        epilog="Examples:\n"
+               "  tactile simulate --output rec.csv\n"
+               "  tactile simulate --output slow.csv --duration 90s --sampling-rate 1kHz "
+               "--stick-slip 2,5 --seed 7\n"
+               "  tactile simulate --output rec-mN.csv --friction 0.8 --load 0.5N --force-unit mN")
+    si.add_argument("--output", required=True, metavar="FILE.csv",
+                    help="the recording to write (required); the ground truth goes beside it "
+                         "as FILE.truth.json")
+    si.add_argument("--strokes", type=integer("--strokes", 1, 10**6), default=None, metavar="N",
+                    help="number of strokes, a whole number (default: 10; not with --duration)")
     si.add_argument("--duration", metavar="TIME",
                     help="length of the recording, e.g. 1h or 90s: the strokes repeat to fill it "
                          "(not with --strokes)")
     si.add_argument("--sampling-rate", default="100Hz", metavar="FREQUENCY",
-                    help="samples per second, e.g. 1kHz (default 100Hz, as in the thesis)")
-    si.add_argument("--friction", default="0.4", help="kinetic coefficient of friction")
-    si.add_argument("--load", default="1N")
+                    help="samples per second, e.g. 1kHz (default: %(default)s, as in the thesis)")
+    si.add_argument("--friction", default="0.4", metavar="NUMBER",
+                    help="kinetic coefficient of friction, a plain number (default: "
+                         "%(default)s)")
+    si.add_argument("--load", default="1N", metavar="FORCE",
+                    help="normal load, e.g. 0.5N (default: %(default)s)")
     si.add_argument("--stick-slip", default="", metavar="INDICES",
-                    help="strokes with stick-slip, e.g. 2,5")
-    si.add_argument("--force-unit", choices=("N", "mN"), default="N")
-    si.add_argument("--seed", type=integer("--seed", 0, 2**32 - 1), default=None)
+                    help="strokes with stick-slip, counted from 0, e.g. 2,5 (default: none)")
+    si.add_argument("--force-unit", choices=("N", "mN"), default="N",
+                    help="unit of the force columns written, a choice (default: %(default)s)")
+    si.add_argument("--seed", type=integer("--seed", 0, 2**32 - 1), default=None, metavar="N",
+                    help="seed of the noise and stroke spread, a whole number from 0 to 2^32 - 1, "
+                         "for a reproducible recording (default: a new one each run)")
     add_format(si)
     si.set_defaults(run=run_simulate)

@@ -15,10 +15,9 @@ from ._args import (
     integer,
     law_parameters,
     quantity,
-    quantity_or_none,
     quantity_or_range,
 )
-from ._output import emit_json, format_quantity, number, table
+from ._output import columns, emit_json, format_quantity, number, table
 
 __all__ = ["add_parsers", "run_predict", "run_presets", "run_probe", "run_skin_contact",
            "run_skin_modulus"]
@@ -29,8 +28,62 @@ _PREDICT_ROWS = ("friction_force", "apparent_contact_area", "ridge_contact_area"
                  "asperities_in_contact", "adhesion_force", "apparent_load", "shear_strength")
 
 
+#: The quantity options of ``predict`` that take a list or a range: flag -> (keyword of
+#: :func:`tactile_friction.predict`, SI unit, limits).
+_PREDICT_VECTORS = {
+    "--tip-radius": ("tip_radius", "m", {}),
+    "--spacing": ("spacing", "m", {}),
+    "--load": ("normal_load", "N", {}),
+    "--work-of-adhesion": ("work_of_adhesion", "N/m", {"min_inclusive": True}),
+    "--shear-strength": ("shear_strength", "Pa", {"min_inclusive": True}),
+    "--loss-fraction": ("loss_fraction", "", {"minimum": 0.0, "maximum": 1.0,
+                                              "min_inclusive": True}),
+    "--hydration": ("hydration", "AU", {"min_inclusive": True}),
+    "--countersurface-young-modulus": ("countersurface_young_modulus", "Pa", {}),
+    "--countersurface-poisson": ("countersurface_poisson_ratio", "", {
+        "minimum": 0.0, "maximum": 0.5, "min_inclusive": True}),
+}
+
+#: Keywords the chain takes as one value per call (a countersurface, a law's parameters): a
+#: list of them is evaluated one row at a time (:func:`_predict_rows`).
+_ONE_PER_CALL = ("countersurface_young_modulus", "countersurface_poisson_ratio")
+
+
+def _arg_text(args, flag: str):
+    return getattr(args, flag[2:].replace("-", "_").replace("countersurface_poisson_ratio",
+                                                            "countersurface_poisson"), None)
+
+
+def _vector_inputs(args) -> tuple[dict, dict]:
+    """The quantity options of ``predict`` in SI (a float, or an array for a list or a range,
+    conventions page) and the flags of those that are lists or ranges, with their lengths."""
+    values, lengths = {}, {}
+    for flag, (key, unit, limits) in _PREDICT_VECTORS.items():
+        text = _arg_text(args, flag)
+        if text is None:
+            continue
+        v = quantity_or_range(text, flag, unit, **limits)
+        values[key] = v
+        if np.ndim(v):
+            lengths[flag] = len(v)
+    return values, lengths
+
+
+def _check_lengths(lengths: dict) -> int:
+    """The common length of the list and range options (conventions page: each of the same
+    length or of length 1), else an error naming them."""
+    sizes = set(lengths.values())
+    if len(sizes) > 1:
+        listed = ", ".join(f"{k} has {n} value{'s' if n > 1 else ''}" for k, n in lengths.items())
+        raise InputError(f"lists and ranges are taken element by element and must have one "
+                         f"length: {listed} (give one value, or lists of one length; "
+                         f"'tactile sweep' forms the grid of all combinations)")
+    return sizes.pop() if sizes else 0
+
+
 def _predict_inputs(args, surface: bool = False) -> dict:
-    """Keyword arguments of :func:`tactile_friction.predict` from the flags."""
+    """Keyword arguments of :func:`tactile_friction.predict` from the flags (lists and ranges
+    as arrays), with ``"_rows"``: how many values the lists and ranges have (0: none)."""
     if surface:
         if args.tip_radius or args.spacing or args.texture:
             raise InputError("give a texture (--texture, or --tip-radius and --spacing) or a "
@@ -38,32 +91,50 @@ def _predict_inputs(args, surface: bool = False) -> dict:
     elif args.tip_radius is None and args.spacing is None and args.texture is None:
         raise InputError("give --tip-radius and --spacing, or --texture NAME "
                          "(see 'tactile presets'), or --topography FILE or --sandpaper GRADE")
-    kwargs = {"tip_radius": quantity_or_none(args.tip_radius, "--tip-radius", "m"),
-              "spacing": quantity_or_none(args.spacing, "--spacing", "m")}
-    kwargs = {k: v for k, v in kwargs.items() if v is not None}
     if args.shear_law == "constant" and args.shear_strength is None:
         raise InputError("--shear-law constant needs --shear-strength, e.g. 2MPa")
     if args.shear_law not in (None, "constant") and args.shear_strength is not None:
         raise InputError(f"--shear-strength is the constant law; give it or --shear-law "
                          f"{args.shear_law}, not both")
-    return dict(kwargs, normal_load=quantity(args.load, "--load", "N"), texture=args.texture,
-                skin=args.skin, shear_law=args.shear_law,
-                work_of_adhesion=quantity_or_none(args.work_of_adhesion, "--work-of-adhesion",
-                                                  "N/m", min_inclusive=True),
-                shear_strength=quantity_or_none(args.shear_strength, "--shear-strength", "Pa",
-                                                min_inclusive=True),
-                loss_fraction=quantity_or_none(args.loss_fraction, "--loss-fraction", "",
-                                               minimum=0.0, maximum=1.0, min_inclusive=True),
-                finger=args.finger, deformation_load=args.deformation_load,
-                calibration=args.calibration,
-                hydration=hydration_of(args),
-                countersurface=args.countersurface, shear_strength_at=args.shear_strength_at,
-                countersurface_young_modulus=quantity_or_none(
-                    args.countersurface_young_modulus, "--countersurface-young-modulus", "Pa"),
-                countersurface_poisson_ratio=quantity_or_none(
-                    args.countersurface_poisson, "--countersurface-poisson", "", minimum=0.0,
-                    maximum=0.5, min_inclusive=True),
-                **law_parameters(args))
+    values, lengths = _vector_inputs(args)
+    law = law_parameters(args)
+    for key, v in law.items():
+        if np.ndim(v):
+            lengths["--" + key.replace("_", "-")] = len(v)
+    rows = _check_lengths(lengths)
+    kwargs = dict(normal_load=values.pop("normal_load"), texture=args.texture, skin=args.skin,
+                  shear_law=args.shear_law, finger=args.finger,
+                  deformation_load=args.deformation_load, calibration=args.calibration,
+                  countersurface=args.countersurface,
+                  shear_strength_at=args.shear_strength_at, **values, **law)
+    for key in ("work_of_adhesion", "shear_strength", "loss_fraction", "hydration",
+                "countersurface_young_modulus", "countersurface_poisson_ratio"):
+        kwargs.setdefault(key, None)
+    kwargs["_rows"] = rows
+    return kwargs
+
+
+def _predict_rows(predict, kwargs: dict, one_per_call: tuple) -> dict:
+    """``predict(**kwargs).to_dict()``, one call when the chain takes every list as an array,
+    else one call per row for the keywords in ``one_per_call`` that are lists (a
+    countersurface modulus, a law parameter), the rows' results joined into lists."""
+    rows = kwargs.pop("_rows")
+    if not any(np.ndim(kwargs.get(k)) for k in one_per_call):
+        result = predict(**kwargs)
+        return result.to_dict() | {"_units": result.units()}
+    parts = []
+    for i in range(rows):
+        row = {k: (v[i] if isinstance(v, np.ndarray) and v.ndim else v)
+               for k, v in kwargs.items()}
+        result = predict(**row)
+        parts.append(result.to_dict() | {"_units": result.units()})
+    joined = {k: [p[k] for p in parts] for k in parts[0] if k not in ("inputs", "_units")}
+    joined["inputs"] = {k: ([p["inputs"].get(k) for p in parts]
+                            if any(p["inputs"].get(k) != parts[0]["inputs"].get(k)
+                                   for p in parts) else parts[0]["inputs"].get(k))
+                        for k in parts[0]["inputs"]}
+    joined["_units"] = parts[0]["_units"]
+    return joined
 
 
 def _countersurface_modulus(inp: dict):
@@ -94,16 +165,23 @@ def _population_band(d: dict, args) -> dict:
 def run_predict(args) -> int:
     """``tactile predict``: fingerpad on a regular texture (Ch 3, Paper C).
 
+    Any quantity option may be a list or a range (conventions page); they are taken element
+    by element and printed as a table, one row per value (JSON: arrays).
+
     Parameters
     ----------
     args : argparse.Namespace
         The parsed arguments, with ``argv`` (the command line after ``tactile``).
     """
     from ..api import predict, predict_surface
-    from .surface import print_surface_prediction, summit_payload, summits_from_args
 
     if args.topography or args.sandpaper:
+        from .surface import print_surface_prediction, summit_payload, summits_from_args
+
         kwargs = _predict_inputs(args, surface=True)
+        if kwargs.pop("_rows"):
+            raise InputError("lists and ranges are for regular textures; with --topography or "
+                             "--sandpaper give one value per option")
         for key in ("tip_radius", "spacing", "texture"):
             kwargs.pop(key, None)
         if args.samples:
@@ -129,14 +207,22 @@ def run_predict(args) -> int:
               f"{format_quantity(sm['radius_median'], 'm')}, heights sd "
               f"{format_quantity(sm['height_std'], 'm')}")
         return 0
-    result = predict(**_predict_inputs(args))
-    d = result.to_dict()
+    kwargs = _predict_inputs(args)
+    rows = kwargs["_rows"]
+    if rows and args.samples:
+        raise InputError("--samples (a population band) takes one value per option: give "
+                         "the lists or ranges to 'tactile variability' one value at a time")
+    laws = tuple(k for k in law_parameters(args))
+    d = _predict_rows(predict, kwargs, _ONE_PER_CALL + laws)
+    units = d.pop("_units")
     if args.samples:
         d["friction_coefficient_band"] = _population_band(d, args)
     if args.format == "json":
         emit_json(d, args.argv)
         return 0
-    units = result.units()
+    if rows:
+        _print_predict_rows(d, units, rows)
+        return 0
     mu = d["friction_coefficient"]
     adh, dfm = d["adhesion_friction_coefficient"], d["deformation_friction_coefficient"]
     share = adh / mu if mu and adh is not None else None
@@ -146,17 +232,9 @@ def run_predict(args) -> int:
              f"{number(dfm, '.3f')}  ({number(None if share is None else 1 - share, '.0%')})")]
     rows += [(key.replace("_", " "), format_quantity(d[key], units.get(key, "")))
              for key in _PREDICT_ROWS]
-    inp = d["inputs"]
-    title = (f"tactile predict: R = {format_quantity(inp['tip_radius'], 'm')}, spacing = "
-             f"{format_quantity(inp['spacing'], 'm')}, F = "
-             f"{format_quantity(inp['normal_load'], 'N')}, skin {inp['skin']} at "
-             f"{inp['hydration']:g} AU (W12 = "
-             f"{format_quantity(inp['work_of_adhesion'], 'N/m')}), beta = "
-             f"{inp['loss_fraction']:.3g}, countersurface {inp['countersurface']}, finger "
-             f"{inp['finger']}")
-    print(table(rows, title))
-    if "calibration" in inp:
-        print(f"  shear strength from the calibration: {inp['calibration']}")
+    print(table(rows, _predict_title(d["inputs"])))
+    if "calibration" in d["inputs"]:
+        print(f"  shear strength from the calibration: {d['inputs']['calibration']}")
     if "friction_coefficient_band" in d:
         b = d["friction_coefficient_band"]
         print(f"  population band ({b['samples']} draws, seed {b['seed']}): median "
@@ -165,6 +243,78 @@ def run_predict(args) -> int:
     for w in d["warnings"]:
         print(f"  - {w}")
     return 0
+
+
+#: The inputs of a prediction as printed in its title and in the columns of a table of rows:
+#: (key of ``inputs``, label, unit).
+_INPUT_LABELS = (("tip_radius", "R", "m"), ("spacing", "spacing", "m"),
+                 ("normal_load", "F", "N"), ("hydration", "hydration", "AU"),
+                 ("work_of_adhesion", "W12", "N/m"), ("loss_fraction", "beta", ""),
+                 ("shear_strength", "tau", "Pa"),
+                 ("countersurface_young_modulus", "E_counter", "Pa"),
+                 ("countersurface_poisson_ratio", "nu_counter", ""))
+
+
+def _shown(value, unit: str) -> str:
+    if unit == "AU":
+        return f"{float(value):g} AU"
+    if unit == "":
+        return f"{float(value):.3g}"
+    return format_quantity(value, unit)
+
+
+def _predict_title(inp: dict, varied: tuple = ()) -> str:
+    """The first line of ``predict``'s table: the inputs that are one value."""
+    parts = []
+    for key, label, unit in _INPUT_LABELS[:3]:
+        if key not in varied and inp.get(key) is not None:
+            parts.append(f"{label} = {_shown(inp[key], unit)}")
+    skin = f"skin {inp['skin']}"
+    if "hydration" not in varied:
+        skin += f" at {inp['hydration']:g} AU"
+    if "work_of_adhesion" not in varied:
+        skin += f" (W12 = {format_quantity(inp['work_of_adhesion'], 'N/m')})"
+    parts.append(skin)
+    if "loss_fraction" not in varied:
+        parts.append(f"beta = {inp['loss_fraction']:.3g}")
+    cs = inp.get("countersurface")
+    parts.append(f"countersurface {cs if isinstance(cs, str) else 'as listed'}")
+    parts.append(f"finger {inp['finger']}")
+    return "tactile predict: " + ", ".join(parts)
+
+
+def _print_predict_rows(d: dict, units: dict, rows: int) -> None:
+    """``predict`` with lists or ranges: one row per value (the inputs that vary, then mu, its
+    adhesion share, the friction force, real contact area, contact ratio and validity)."""
+    inp = d["inputs"]
+    varied = tuple(key for key, _, _ in _INPUT_LABELS
+                   if isinstance(inp.get(key), list) and len(inp[key]) == rows
+                   and len(set(map(float, inp[key]))) > 1)
+    cols = [(label, [_shown(v, unit) for v in inp[key]])
+            for key, label, unit in _INPUT_LABELS if key in varied]
+    mu, adh = np.asarray(d["friction_coefficient"], float), \
+        np.asarray(d["adhesion_friction_coefficient"], float)
+    with np.errstate(all="ignore"):
+        share = adh / mu
+    cols += [("mu", [number(v, ".3f") for v in mu]),
+             ("adhesion", [number(v, ".0%") for v in share]),
+             ("F_friction", [format_quantity(v, "N") for v in d["friction_force"]]),
+             ("A_real", [format_quantity(v, units.get("real_contact_area", "m^2"))
+                         for v in d["real_contact_area"]]),
+             ("A_real/A0", [number(v, ".3g") for v in d["contact_ratio"]]),
+             ("valid", ["yes" if v else "NO" for v in d["valid"]])]
+    print(_predict_title(inp, varied))
+    print(columns(cols))
+    if "calibration" in inp:
+        print(f"  shear strength from the calibration: {inp['calibration']}")
+    notes: dict[str, list[int]] = {}
+    for i, ws in enumerate(d["warnings"]):
+        for w in ws:
+            notes.setdefault(w, []).append(i + 1)
+    for w, where in notes.items():
+        at = "every row" if len(where) == rows else \
+            "row" + ("s " if len(where) > 1 else " ") + ", ".join(map(str, where))
+        print(f"  - {w} ({at})")
 
 
 def _layer(text: str, flag: str, with_thickness: bool) -> tuple:
@@ -284,6 +434,8 @@ def run_skin_contact(args) -> int:
     f = None if args.load is None else quantity_or_range(args.load, "--load", "N")
     d = None if args.indentation is None else quantity_or_range(args.indentation,
                                                                 "--indentation", "m")
+    _check_lengths({flag: len(v) for flag, v in (("--probe-radius", r), ("--load", f),
+                                                  ("--indentation", d)) if np.ndim(v)})
     w = quantity(args.work_of_adhesion, "--work-of-adhesion", "N/m", min_inclusive=True)
     res = skin.contact(r, f, indentation=d, method=args.method, work_of_adhesion=w,
                        indenter=args.indenter)
@@ -316,7 +468,8 @@ def run_skin_contact(args) -> int:
 
 
 def _probe_case_inputs(args):
-    """Probe radius, loads and skin state of ``--case N`` or of the explicit flags."""
+    """Probe radius (a float, or an array for a list or a range), loads and skin state of
+    ``--case N`` or of the explicit flags."""
     from ..bodies import PROBE_CASES
 
     if args.case is not None:
@@ -329,17 +482,41 @@ def _probe_case_inputs(args):
             raise InputError(f"--case {args.case} sets the skin state ({case.skin}, Table 2.2): "
                              f"give --skin {args.skin} with --probe-radius and --load-range "
                              "instead of --case")
+        if args.probe_radius is not None:
+            raise InputError(f"--case {args.case} sets the probe radius "
+                             f"({format_quantity(case.probe_radius, 'm')}, Table 2.2): give "
+                             "--probe-radius with --load-range instead of --case")
         return case.probe_radius, np.geomspace(case.load_min, case.load_max, args.points), \
             case.skin
     if args.probe_radius is None or args.load_range is None:
         raise InputError("give --probe-radius and --load-range, or --case N (Table 2.2)")
-    return (quantity(args.probe_radius, "--probe-radius", "m"),
+    return (quantity_or_range(args.probe_radius, "--probe-radius", "m"),
             parse_range(args.load_range, "--load-range", "N", default_count=args.points,
-                        log=True), args.skin or "normal")
+                        log=False), args.skin or "normal")
+
+
+#: The options of ``probe`` that may be lists or ranges, one probe configuration per value:
+#: flag -> (keyword of :func:`probe_on_forearm`, SI unit, limits).
+_PROBE_VECTORS = {
+    "--shear-strength": ("shear_strength", "Pa", {"min_inclusive": True}),
+    "--loss-fraction": ("loss_fraction", "", {"minimum": 0.0, "maximum": 1.0,
+                                              "min_inclusive": True}),
+    "--work-of-adhesion": ("work_of_adhesion", "N/m", {"min_inclusive": True}),
+}
+
+_PROBE_FIELDS = ("normal_load", "apparent_contact_area", "real_contact_area", "friction_force",
+                 "friction_coefficient", "exponent_n", "coefficient_k", "macro_coefficient",
+                 "macro_exponent", "meso_coefficient", "meso_exponent", "plateau_radius",
+                 "valid", "warnings")
 
 
 def run_probe(args) -> int:
     """``tactile probe``: a smooth sphere on the forearm (Ch 2.2-2.3), F_mu = k F^n.
+
+    ``--probe-radius``, ``--shear-strength``, ``--loss-fraction`` and ``--work-of-adhesion``
+    may be lists or ranges (conventions page, element by element): each value is one probe
+    configuration, fitted over the whole ``--load-range``; the table then has one row per
+    configuration and the JSON arrays a leading axis over them.
 
     Parameters
     ----------
@@ -357,20 +534,29 @@ def run_probe(args) -> int:
     if args.method == "exact" and args.laws == "thesis":
         raise InputError("--method exact describes the fitted power laws: use it with --laws "
                          "fitted (the Ch 2.3 constants are the thesis's)")
-    w = cond.work_of_adhesion if args.work_of_adhesion is None else quantity(
-        args.work_of_adhesion, "--work-of-adhesion", "N/m", min_inclusive=True)
-    res = probe_on_forearm(
-        radius, loads, shear_strength=quantity(args.shear_strength, "--shear-strength", "Pa",
-                                               min_inclusive=True),
-        loss_fraction=quantity(args.loss_fraction, "--loss-fraction", "", minimum=0.0,
-                               maximum=1.0, min_inclusive=True),
-        work_of_adhesion=w, skin=layered, laws=args.laws, adhesion=args.adhesion,
-        hydration=cond.hydration, skin_method=args.method)
-    payload = {k: getattr(res, k) for k in (
-        "normal_load", "apparent_contact_area", "real_contact_area", "friction_force",
-        "friction_coefficient", "exponent_n", "coefficient_k", "macro_coefficient",
-        "macro_exponent", "meso_coefficient", "meso_exponent", "plateau_radius", "valid",
-        "warnings")}
+    given = {"probe_radius": radius}
+    for flag, (key, unit, limits) in _PROBE_VECTORS.items():
+        text = getattr(args, key)
+        given[key] = cond.work_of_adhesion if text is None else quantity_or_range(
+            text, flag, unit, **limits)
+    lengths = {"--" + k.replace("_", "-"): len(v) for k, v in given.items() if np.ndim(v)}
+    rows = _check_lengths(lengths)
+
+    def one(i=None):
+        pick = {k: (v[i] if i is not None and np.ndim(v) else v) for k, v in given.items()}
+        res = probe_on_forearm(
+            float(pick["probe_radius"]), loads, shear_strength=float(pick["shear_strength"]),
+            loss_fraction=float(pick["loss_fraction"]),
+            work_of_adhesion=float(pick["work_of_adhesion"]), skin=layered, laws=args.laws,
+            adhesion=args.adhesion, hydration=cond.hydration, skin_method=args.method)
+        return res, pick
+
+    if rows:
+        _print_probe_rows([one(i) for i in range(rows)], loads, cond, args)
+        return 0
+    res, pick = one()
+    w = pick["work_of_adhesion"]
+    payload = {k: getattr(res, k) for k in _PROBE_FIELDS}
     payload["loads"] = res.normal_load      # deprecated alias of normal_load (0.1.0)
     payload["inputs"] = {**res.inputs, "skin_condition": cond.name, "hydration": cond.hydration,
                          "case": args.case}
@@ -400,6 +586,47 @@ def run_probe(args) -> int:
     for w in sorted({w for ws in res.warnings for w in ws}):
         print(f"  - {w} (at some loads)")
     return 0
+
+
+def _print_probe_rows(results: list, loads, cond, args) -> None:
+    """``probe`` with lists or ranges: a table with one row per configuration (its inputs, k,
+    n, mu at the ends of the load range, validity), or the JSON arrays with a leading axis."""
+    first = results[0][0]
+    if args.format == "json":
+        payload = {k: [getattr(r, k) for r, _ in results] for k in _PROBE_FIELDS}
+        payload["inputs"] = {**{k: v for k, v in first.inputs.items()
+                                if k not in ("shear_strength", "loss_fraction",
+                                             "work_of_adhesion", "probe_radius")},
+                             **{k: [float(p[k]) for _, p in results] for k in results[0][1]},
+                             "skin_condition": cond.name, "hydration": cond.hydration,
+                             "case": args.case}
+        emit_json(payload, args.argv)
+        return
+    labels = {"probe_radius": ("R0", "m"), "shear_strength": ("tau", "Pa"),
+              "loss_fraction": ("beta", ""), "work_of_adhesion": ("W12", "N/m")}
+    varied = [k for k in labels if len({float(p[k]) for _, p in results}) > 1]
+    fixed = [f"{labels[k][0]} = {_shown(results[0][1][k], labels[k][1])}"
+             for k in labels if k not in varied]
+    print(f"tactile probe: on the forearm ({first.inputs['skin']}), skin {cond.name} at "
+          f"{cond.hydration:g} AU, " + ", ".join(fixed) + f"; F_mu = k F^n over "
+          f"{format_quantity(loads[0], 'N')} - {format_quantity(loads[-1], 'N')}")
+    cols = [(labels[k][0], [_shown(p[k], labels[k][1]) for _, p in results]) for k in varied]
+    cols += [("k", [f"{r.coefficient_k:.4g}" for r, _ in results]),
+             ("n", [f"{r.exponent_n:.3f}" for r, _ in results]),
+             (f"mu({format_quantity(loads[0], 'N')})",
+              [number(r.friction_coefficient[0], ".3f") for r, _ in results]),
+             (f"mu({format_quantity(loads[-1], 'N')})",
+              [number(r.friction_coefficient[-1], ".3f") for r, _ in results]),
+             ("valid", ["yes" if np.all(r.valid) else "NO" for r, _ in results])]
+    print(columns(cols))
+    notes: dict[str, list[int]] = {}
+    for i, (r, _) in enumerate(results):
+        for w in sorted({w for ws in r.warnings for w in ws}):
+            notes.setdefault(w, []).append(i + 1)
+    for w, where in notes.items():
+        at = "every row" if len(where) == len(results) else \
+            "row" + ("s " if len(where) > 1 else " ") + ", ".join(map(str, where))
+        print(f"  - {w} (at some loads; {at})")
 
 
 def _presets_payload() -> dict:
@@ -471,7 +698,16 @@ def run_presets(args) -> int:
     return 0
 
 
+_LIST = "; a list (a,b,c) or a range START:STOP:COUNT[:log] gives one row per value"
+
+
+def _examples(*lines: str) -> str:
+    return "Examples:\n" + "\n".join(f"  {ln}" for ln in lines)
+
+
 def _add_predict(sub) -> None:
+    import argparse
+
     from .surface import add_surface_source
 
     p = sub.add_parser("predict", help="fingerpad on a texture or a measured surface (Ch 3)",
@@ -479,114 +715,198 @@ def _add_predict(sub) -> None:
                                    "spherically-tipped asperities, split into adhesion and "
                                    "deformation (Eq 3.2-3.9); or on a measured or generated "
                                    "rough surface (--topography, --sandpaper: its summits in "
-                                   "JKR contact, docs/real-surfaces.md).")
-    p.add_argument("--tip-radius", metavar="LENGTH", help="asperity tip radius, e.g. 5um")
-    p.add_argument("--spacing", metavar="LENGTH", help="asperity spacing, e.g. 50um")
+                                   "JKR contact, docs/real-surfaces.md). Every quantity option "
+                                   "takes one value, a list (0.2N,0.5N,1N) or a range "
+                                   "(0.2N:5N:6 linear, 1um:10um:5:log), taken element by "
+                                   "element: one table row per value.",
+                       formatter_class=argparse.RawDescriptionHelpFormatter,
+                       epilog=_examples(
+                           "tactile predict --texture R5-L50",
+                           "tactile predict --texture R5-L20 --load 0.2N:5N:6 --skin damp",
+                           "tactile predict --tip-radius 2um,5um,10um --spacing 50um --load 1N "
+                           "--format json"))
+    p.add_argument("--tip-radius", metavar="LENGTH",
+                   help="asperity tip radius R, e.g. 5um (default: the --texture preset's)"
+                        + _LIST)
+    p.add_argument("--spacing", metavar="LENGTH",
+                   help="asperity spacing lambda, e.g. 50um (default: the --texture preset's)"
+                        + _LIST)
     p.add_argument("--load", "--normal-load", dest="load", default="1N", metavar="FORCE",
-                   help="normal load (default 1N)")
+                   help="normal load F on the fingerpad (default: %(default)s; tactile loads "
+                        "are a few N, above 50 N is invalid)" + _LIST)
     p.add_argument("--texture", metavar="NAME",
                    help="texture preset (R2-L20, R5-L20, R5-L50, R5-L100, R10-L100, R20-L200, "
-                        "m1-m4, TPU1-TPU4); explicit flags override it")
+                        "m1-m4, TPU1-TPU4; see 'tactile presets'); explicit --tip-radius and "
+                        "--spacing override it (default: none)")
     add_surface_source(p)
     add_skin_state(p)
-    p.add_argument("--work-of-adhesion", metavar="ENERGY", help="W12, overrides --skin")
+    p.add_argument("--work-of-adhesion", metavar="ENERGY",
+                   help="work of adhesion W12, e.g. 20mN/m (default: the --skin state's: 0, "
+                        "20, 82.7 or 100 mN/m)" + _LIST)
     p.add_argument("--countersurface", metavar="MATERIAL",
                    help="countersurface material: rigid, 'stainless steel', glass, PP, TPU, "
                         "silicone (default: the texture preset's material, else rigid)")
     p.add_argument("--countersurface-young-modulus", metavar="PRESSURE",
-                   help="countersurface Young's modulus, e.g. 20MPa (with "
-                        "--countersurface-poisson)")
+                   help="countersurface Young's modulus, e.g. 20MPa, with "
+                        "--countersurface-poisson (default: the --countersurface material's)"
+                        + _LIST)
     p.add_argument("--countersurface-poisson", "--countersurface-poisson-ratio",
                    dest="countersurface_poisson", metavar="NUMBER",
-                   help="countersurface Poisson ratio, 0 to 0.5, e.g. 0.45")
+                   help="countersurface Poisson ratio, a plain number from 0 to 0.5, e.g. 0.45 "
+                        "(default: the --countersurface material's)" + _LIST)
     p.add_argument("--shear-strength", metavar="PRESSURE",
-                   help="constant interfacial shear strength (default: the calibration on "
-                        "the thesis measurements)")
+                   help="constant interfacial shear strength tau, e.g. 2MPa (default: the "
+                        "calibrated law, see --calibration)" + _LIST)
     add_law_parameters(p)
-    p.add_argument("--loss-fraction", metavar="NUMBER", help="viscoelastic loss fraction beta "
-                                                            "(default 0.55)")
+    p.add_argument("--loss-fraction", metavar="NUMBER",
+                   help="viscoelastic loss fraction beta, a plain number from 0 to 1 (default: "
+                        "the calibration's 0.55, mapped to the --skin state)" + _LIST)
     add_finger(p)
     add_calibration(p)
     p.add_argument("--samples", type=integer("--samples", 0, 10**6), default=0,
-                   help="Monte Carlo draws for a population band (median, 5-95%%) of mu")
+                   help="Monte Carlo draws of the finger population for a band (median, "
+                        "5-95%%) of mu, a whole number (default: %(default)s, no band)")
     p.add_argument("--seed", type=integer("--seed", 0, 2**32 - 1), default=None,
-                   help="seed of the Monte Carlo draws (default: a new one each run)")
+                   help="seed of the Monte Carlo draws, a whole number (default: a new one "
+                        "each run)")
     p.add_argument("--shear-strength-at", choices=("reference", "contact"), default="reference",
                    help="on damp skin or a soft countersurface, evaluate the shear-strength law "
-                        "on the calibrated contact (default: the interface keeps its shear "
-                        "strength, softening adds real area) or on the softened contact")
+                        "on the calibrated contact (reference: the interface keeps its shear "
+                        "strength, softening adds real area) or on the softened contact "
+                        "(default: %(default)s)")
     p.add_argument("--deformation-load", choices=("applied", "apparent"), default="applied",
-                   help="load in the deformation term: F as printed in Eq 3.9 (default) or "
-                        "the total apparent load")
+                   help="load in the deformation term: F as printed in Eq 3.9 (applied) or "
+                        "the total apparent load (default: %(default)s)")
     add_format(p)
     p.set_defaults(run=run_predict)
 
 
 def _add_skin(sub) -> None:
-    skin = sub.add_parser("skin", help="layered-skin modulus and contact (Ch 2.2, Paper B)")
+    import argparse
+
+    skin = sub.add_parser("skin", help="layered-skin modulus and contact (Ch 2.2, Paper B)",
+                          description="The layered skin of the forearm (Table 2.1): its "
+                                      "effective modulus against contact length scale, and a "
+                                      "sphere or flat punch in contact with it.",
+                          formatter_class=argparse.RawDescriptionHelpFormatter,
+                          epilog=_examples("tactile skin modulus --length-scale 1um:10mm:13:log",
+                                           "tactile skin contact --probe-radius 8mm --load 1N"))
     skin.set_defaults(help_parser=skin)
     skin_sub = skin.add_subparsers(dest="skin_command", metavar="SUBCOMMAND")
-    sm = skin_sub.add_parser("modulus", help="E*_eff(a) and its local exponent (Eq 2.9-2.10)")
-    sm.add_argument("--length-scale", required=True, metavar="LENGTH[:STOP:COUNT]",
-                    help="contact length scale, or a range, e.g. 1um or 1um:10mm:13")
+    sm = skin_sub.add_parser(
+        "modulus", help="E*_eff(a) and its local exponent (Eq 2.9-2.10)",
+        description="The effective reduced modulus E*_eff(a) of the layered skin at contact "
+                    "length scale a (Eq 2.9) and its local exponent d lnE/d lna (Eq 2.10), or "
+                    "the exact multilayer solution's punch modulus.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=_examples("tactile skin modulus --length-scale 1um:10mm:13:log --band",
+                         "tactile skin modulus --length-scale 10um,100um,1mm --hydration 97AU",
+                         "tactile skin modulus --length-scale 1um:1mm:7:log --method exact "
+                         "--format json"))
+    sm.add_argument("--length-scale", required=True, metavar="LENGTH",
+                    help="contact length scale a (a contact radius), e.g. 1um (required)"
+                         + _LIST)
     sm.add_argument("--band", action="store_true",
-                    help="also the envelope over the Paper B Table 2 ranges")
-    sc = skin_sub.add_parser("contact", help="sphere on layered skin (Paper B Fig 8)")
-    sc.add_argument("--probe-radius", required=True, metavar="LENGTH[:STOP:COUNT]")
-    sc.add_argument("--load", "--normal-load", dest="load", metavar="FORCE[:STOP:COUNT]",
-                    help="normal load (or give --indentation)")
-    sc.add_argument("--indentation", metavar="LENGTH[:STOP:COUNT]",
-                    help="indentation depth instead of a load, e.g. 10um")
+                    help="also the envelope over the Paper B Table 2 ranges (default: off)")
+    sc = skin_sub.add_parser(
+        "contact", help="sphere on layered skin (Paper B Fig 8)",
+        description="A sphere (or flat punch) pressed on the layered skin, load- or "
+                    "indentation-controlled: contact radius, indentation and the "
+                    "Hertz-equivalent modulus (Paper B Fig 8).",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=_examples("tactile skin contact --probe-radius 8mm --load 1N",
+                         "tactile skin contact --probe-radius 1mm,2mm,4mm --load 0.1N",
+                         "tactile skin contact --method exact --layer 25um:500MPa --substrate "
+                         "1.5MPa --probe-radius 1mm --load 67uN"))
+    sc.add_argument("--probe-radius", required=True, metavar="LENGTH",
+                    help="sphere (or punch) radius, e.g. 8mm (required)" + _LIST)
+    sc.add_argument("--load", "--normal-load", dest="load", metavar="FORCE",
+                    help="normal load, e.g. 1N (default: none; give it or --indentation)"
+                         + _LIST)
+    sc.add_argument("--indentation", metavar="LENGTH",
+                    help="indentation depth instead of a load, e.g. 10um (default: none)"
+                         + _LIST)
     sc.add_argument("--indenter", choices=("sphere", "flat"), default="sphere",
-                    help="a sphere of --probe-radius (default) or a flat punch of that radius "
-                         "(--method exact)")
+                    help="a sphere of --probe-radius or a flat punch of that radius (flat needs "
+                         "--method exact) (default: %(default)s)")
     sc.add_argument("--work-of-adhesion", default="0N/m", metavar="ENERGY",
-                    help="W12 for JKR adhesion on the exact model's compliance (default 0)")
+                    help="W12 for JKR adhesion on the exact model's compliance, e.g. 20mN/m "
+                         "(default: %(default)s)")
     for parser, run in ((sm, run_skin_modulus), (sc, run_skin_contact)):
         parser.add_argument("--method", choices=("thesis", "exact"), default="thesis",
-                            help="thesis: the effective-modulus formula Eq 2.9-2.10 (default); "
-                                 "exact: the bonded multilayer elastic solution")
-        parser.add_argument("--skin-preset", default=None,
-                            help="forearm-dry (default) | forearm-wet")
+                            help="thesis: the effective-modulus formula Eq 2.9-2.10; exact: "
+                                 "the bonded multilayer elastic solution (default: "
+                                 "%(default)s)")
+        parser.add_argument("--skin-preset", default=None, metavar="PRESET",
+                            help="forearm-dry or forearm-wet (Table 2.1) (default: "
+                                 "forearm-dry)")
         parser.add_argument("--hydration", metavar="READING",
                             help="the forearm with its stratum corneum at a Corneometer "
-                                 "reading, e.g. 97AU (Table 2.1 dry to wet)")
+                                 "reading, e.g. 97AU (Table 2.1 dry to wet) (default: none, "
+                                 "the --skin-preset)")
         parser.add_argument("--layer", action="append", metavar="THICKNESS:MODULUS[:POISSON]",
                             help="a layer of a custom skin, top first (repeat the flag); "
                                  "MODULUS is the reduced modulus E* as in Table 2.1, POISSON "
-                                 "0.49 by default, e.g. --layer 25um:500MPa")
+                                 "0.49 by default, e.g. --layer 25um:500MPa (default: none)")
         parser.add_argument("--substrate", metavar="MODULUS[:POISSON]",
-                            help="the half-space under the --layer stack, e.g. 0.25MPa")
+                            help="the half-space under the --layer stack, e.g. 0.25MPa "
+                                 "(default: none)")
         add_format(parser)
         parser.set_defaults(run=run)
 
 
 def _add_probe(sub) -> None:
+    import argparse
+
     pr = sub.add_parser("probe", help="smooth sphere on the forearm (Ch 2.2-2.3)",
                         description="Friction force against load for a smooth spherical probe "
-                                    "on the volar forearm and the exponent n of F_mu = k F^n.")
-    pr.add_argument("--probe-radius", metavar="LENGTH")
-    pr.add_argument("--load-range", metavar="START:STOP[:COUNT]", help="e.g. 0.01N:2N")
-    pr.add_argument("--case", type=int, help="a literature case of Table 2.2 (1-9)")
+                                    "on the volar forearm and the exponent n of F_mu = k F^n. "
+                                    "--probe-radius, --shear-strength, --loss-fraction and "
+                                    "--work-of-adhesion take lists or ranges: one fit per "
+                                    "value, one table row each.",
+                        formatter_class=argparse.RawDescriptionHelpFormatter,
+                        epilog=_examples(
+                            "tactile probe --case 6",
+                            "tactile probe --probe-radius 7.8mm --load-range 0.01N:2N:50:log "
+                            "--skin cleaned",
+                            "tactile probe --probe-radius 2mm,5mm,10mm --load-range 0.01N:2N "
+                            "--format json"))
+    pr.add_argument("--probe-radius", metavar="LENGTH",
+                    help="probe radius R0, e.g. 7.8mm (default: none; give it with "
+                         "--load-range, or --case)" + "; a list or a range gives one fit per "
+                                                      "value")
+    pr.add_argument("--load-range", metavar="START:STOP[:COUNT[:log]]",
+                    help="the loads of the fit, linear unless ':log', e.g. 0.01N:2N or "
+                         "0.01N:2N:50:log (default: none; COUNT defaults to --points)")
+    pr.add_argument("--case", type=int, metavar="N",
+                    help="a literature case of Table 2.2, 1 to 9: its probe radius, load range "
+                         "and skin state (default: none)")
     add_skin_state(pr, default=None)     # normal, or the state of --case
-    pr.add_argument("--work-of-adhesion", metavar="ENERGY", help="W12, overrides --skin")
+    pr.add_argument("--work-of-adhesion", metavar="ENERGY",
+                    help="W12, e.g. 20mN/m, overrides --skin (default: the skin state's)"
+                         "; a list or a range gives one fit per value")
     pr.add_argument("--shear-strength", default="10kPa", metavar="PRESSURE",
-                    help="interfacial shear strength (default 10kPa, within the 5-25 kPa of "
-                         "Adams et al., Paper A)")
-    pr.add_argument("--loss-fraction", default="0.3", help="beta (default 0.3; 0.24-0.43, Ch 2.3)")
-    pr.add_argument("--skin-preset", default=None,
-                    help="forearm-dry | forearm-wet (default: the forearm with its stratum "
+                    help="interfacial shear strength tau (default: %(default)s, within the "
+                         "5-25 kPa of Adams et al., Paper A); a list or a range gives one fit "
+                         "per value")
+    pr.add_argument("--loss-fraction", default="0.3", metavar="NUMBER",
+                    help="viscoelastic loss fraction beta, a plain number from 0 to 1 "
+                         "(default: %(default)s; 0.24-0.43, Ch 2.3); a list or a range gives "
+                         "one fit per value")
+    pr.add_argument("--skin-preset", default=None, metavar="PRESET",
+                    help="forearm-dry or forearm-wet (default: the forearm with its stratum "
                          "corneum at the skin state's reading, Table 2.1 dry to wet)")
     pr.add_argument("--method", choices=("thesis", "exact"), default="thesis",
-                    help="the skin model the fitted power laws describe: Eq 2.9-2.10 "
-                         "(default) or the exact bonded multilayer solution")
+                    help="the skin model the fitted power laws describe: Eq 2.9-2.10 (thesis) "
+                         "or the exact bonded multilayer solution (default: %(default)s)")
     pr.add_argument("--laws", choices=("fitted", "thesis"), default="fitted",
-                    help="power laws fitted to E*_eff over the scales in use (default) or the "
-                         "Ch 2.3 constants read in SI")
+                    help="power laws fitted to E*_eff over the scales in use, or the Ch 2.3 "
+                         "constants read in SI (default: %(default)s)")
     pr.add_argument("--adhesion", choices=("macro", "none"), default="macro",
-                    help="JKR on the whole probe (default) or none")
+                    help="JKR on the whole probe (macro) or none (default: %(default)s)")
     pr.add_argument("--points", type=integer("--points", 2, 10**6), default=50,
-                    help="loads in the range (default 50)")
+                    help="loads in the range when --load-range gives no COUNT, a whole number "
+                         "(default: %(default)s)")
     add_format(pr)
     pr.set_defaults(run=run_probe)
 
@@ -602,6 +922,14 @@ def add_parsers(sub) -> None:
     _add_predict(sub)
     _add_skin(sub)
     _add_probe(sub)
-    ps = sub.add_parser("presets", help="list the bundled textures, fingers and skin presets")
+    import argparse
+
+    ps = sub.add_parser("presets", help="list the bundled textures, fingers and skin presets",
+                        description="The bundled presets: textures (Table 4.1, Paper D), "
+                                    "fingers, skin conditions, countersurfaces and skin "
+                                    "presets, with their sources.",
+                        formatter_class=argparse.RawDescriptionHelpFormatter,
+                        epilog=_examples("tactile presets",
+                                         "tactile presets --format json"))
     add_format(ps)
     ps.set_defaults(run=run_presets)

@@ -79,13 +79,17 @@ def add_parsers(sub) -> None:
         formatter_class=argparse.RawDescriptionHelpFormatter,
         epilog="Examples:\n  tactile serve\n  tactile serve --port 8080\n"
                "  tactile serve --port 0 --max-upload 200MB")
-    sv.add_argument("--port", type=int, default=8050,
-                    help="TCP port (default 8050; 0 picks a free one)")
-    sv.add_argument("--host", default="127.0.0.1",
-                    help="address to listen on (default 127.0.0.1: this machine only)")
+    sv.add_argument("--port", type=int, default=8050, metavar="PORT",
+                    help="TCP port, a whole number from 0 to 65535 (default: %(default)s; 0 picks "
+                         "a free one)")
+    sv.add_argument("--host", default="127.0.0.1", metavar="ADDRESS",
+                    help="address to listen on, e.g. 0.0.0.0 for every interface (default: "
+                         "%(default)s, this machine only)")
     sv.add_argument("--max-upload", default="50MB", metavar="SIZE",
-                    help="largest upload, e.g. 50MB (default 50MB); larger answers HTTP 413")
+                    help="largest upload, a size in bytes with its unit, e.g. 200MB (default: "
+                         "%(default)s); larger answers HTTP 413")
     sv.add_argument("--log-level", default="warning",
                     choices=("critical", "error", "warning", "info", "debug"),
-                    help="server log level (default warning; info logs each request)")
+                    help="server log level, a choice (default: %(default)s; info logs each "
+                         "request)")
     sv.set_defaults(run=run_serve)

@@ -146,26 +146,39 @@ def add_parsers(sub) -> None:
     sub : argparse._SubParsersAction
         The subcommands of the ``tactile`` parser.
     """
+    import argparse
+
     st = sub.add_parser(
         "stresses", help="stress field under a sliding sphere (Hamilton 1983)",
         description="Exact stresses inside the skin under a sphere sliding with friction (Hertz "
                     "pressure plus mu times it along the sliding direction): the maxima of the "
                     "von Mises, Tresca shear and largest principal stress and where they sit "
                     "(depth below the surface; x from the contact centre, positive in the "
-                    "sliding direction), a depth profile and a contour map.")
+                    "sliding direction), a depth profile and a contour map.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="Examples:\n"
+               "  tactile stresses --probe-radius 11mm --modulus 47kPa --friction-coefficient 0.5\n"
+               "  tactile stresses --probe-radius 8mm --modulus 100kPa --load 0.5N "
+               "--friction-coefficient 1 --depth 0.1mm:2mm:20\n"
+               "  tactile stresses --probe-radius 11mm --modulus 47kPa --friction-coefficient 0 "
+               "--plot stresses.png --format json")
     st.add_argument("--probe-radius", required=True, metavar="LENGTH",
-                    help="sphere radius, e.g. 11mm")
+                    help="sphere radius, e.g. 11mm (required)")
     st.add_argument("--modulus", required=True, metavar="PRESSURE",
-                    help="reduced modulus E* = E/(1 - nu^2) of the contact, e.g. 47kPa")
+                    help="reduced modulus E* = E/(1 - nu^2) of the contact, e.g. 47kPa "
+                         "(required)")
     st.add_argument("--load", "--normal-load", dest="load", default="1N", metavar="FORCE",
-                    help="normal load (default 1N)")
+                    help="normal load, e.g. 0.5N (default: %(default)s)")
     st.add_argument("--friction-coefficient", required=True, metavar="NUMBER",
-                    help="coefficient of friction mu (0 for frictionless indentation)")
+                    help="coefficient of friction mu, a plain number (required; 0 for "
+                         "frictionless indentation)")
     st.add_argument("--poisson", default="0.49", metavar="NUMBER",
-                    help="Poisson's ratio of the skin (default 0.49, Paper A)")
+                    help="Poisson's ratio of the skin, a plain number from -1 to 0.5 "
+                         "(default: %(default)s, Paper A)")
     st.add_argument("--depth", metavar="LENGTH[:STOP:COUNT]",
-                    help="depths of a profile under the von Mises maximum, e.g. 0.1mm:2mm:20")
+                    help="depths of a profile under the von Mises maximum: one length, a list "
+                         "(0.1mm,0.5mm) or a range START:STOP:COUNT[:log], e.g. 0.1mm:2mm:20")
     st.add_argument("--plot", metavar="FILE.png",
-                    help="contour map of the von Mises stress in the x-z plane")
+                    help="write a contour map of the von Mises stress in the x-z plane")
     add_format(st)
     st.set_defaults(run=run_stresses)

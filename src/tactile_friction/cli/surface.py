@@ -28,23 +28,26 @@ def add_surface_source(parser, *, positional: bool = False) -> None:
     if positional:
         parser.add_argument("file", nargs="?", metavar="FILE",
                             help="a topography file: any format SurfaceTopography reads (x3p, "
-                                 "sur, datx, opd, plu, gwy, nc, npy, plain-text matrix ...)")
+                                 "sur, datx, opd, plu, gwy, nc, npy, plain-text matrix ...); "
+                                 "or give --sandpaper")
     else:
         parser.add_argument("--topography", metavar="FILE",
                             help="a measured topography (x3p, sur, datx, opd, plu, gwy, nc, "
                                  "npy, text matrix ...) instead of a regular texture")
     parser.add_argument("--sandpaper", metavar="GRADE",
-                        help="a generated sandpaper topography by FEPA grade, P80-P2500 "
-                             "(closed-coat silicon carbide, as in Thesis Ch 4.3)")
+                        help="a generated sandpaper topography by FEPA grade, P80 to P2500, "
+                             "e.g. P400 (closed-coat silicon carbide, as in Thesis Ch 4.3)")
     parser.add_argument("--unit", metavar="UNIT",
-                        help="height (and size) unit of a file that does not state it, e.g. um")
+                        help="height (and size) unit of a file that does not state it, e.g. um "
+                             "(default: the file's own)")
     parser.add_argument("--size", metavar="LENGTH[,LENGTH]",
                         help="scan size x,y of a file that does not state it, e.g. 1mm,0.8mm "
-                             "(one length: a square)")
+                             "(one length: a square; default: the file's own)")
     parser.add_argument("--detrend", choices=_DETRENDS, default="slope",
-                        help="detrending of the file read: none, height (the mean), slope (a "
-                             "plane, the default: a measured scan's tilt is not a surface "
-                             "feature the ridge could touch) or curvature (a quadric)")
+                        help="detrending of the file read, a choice: none, height (the mean), "
+                             "slope (a plane: a measured scan's tilt is not a surface feature "
+                             "the ridge could touch) or curvature (a quadric) (default: "
+                             "%(default)s)")
 
 
 def surface_from_args(args, *, required: bool = False):
@@ -225,19 +228,23 @@ def add_parsers(sub) -> None:
     sub : argparse._SubParsersAction
         The subcommand registry of the ``tactile`` parser.
     """
+    import argparse
+
     tp = sub.add_parser(
         "topography", help="a measured surface: statistics, spectrum, summits, contact",
         description="Read a topography (or generate a sandpaper), print its statistics, power "
                     "spectrum and summits, and the fingerpad's contact and friction on it at "
                     "a load; --plot draws the surface and the contact spots.",
-        epilog="Examples:\n  tactile topography scan.x3p --load 1N --plot spots.png\n"
-               "  tactile topography heights.txt --unit um --size 1mm,1mm --detrend slope\n"
-               "  tactile topography --sandpaper P400 --skin damp --format json")
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="Examples:\n  tactile topography --sandpaper P400 --skin damp --format json\n"
+               "  tactile topography scan.x3p --load 0.5N --plot spots.png\n"
+               "  tactile topography heights.txt --unit um --size 1mm,1mm --detrend curvature")
     add_surface_source(tp, positional=True)
     tp.add_argument("--load", "--normal-load", dest="load", default="1N", metavar="FORCE",
-                    help="normal load on the fingerpad (default 1N)")
+                    help="normal load on the fingerpad, e.g. 0.5N (default: %(default)s)")
     add_skin_state(tp)
     tp.add_argument("--plot", metavar="FILE.png",
-                    help="picture of the heights, the contact spots and the power spectrum")
+                    help="write a picture of the heights, the contact spots and the power "
+                         "spectrum")
     add_format(tp)
     tp.set_defaults(run=run_topography)

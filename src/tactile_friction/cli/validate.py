@@ -115,6 +115,8 @@ def add_parsers(sub) -> None:
     sub : argparse._SubParsersAction
         The subcommands of the ``tactile`` parser.
     """
+    import argparse
+
     va = sub.add_parser("validate", help="reproduce the thesis, predict its measurements: checks, "
                                          "figures, HTML report",
                         description="Recompute the thesis's own computations and compare them at "
@@ -124,11 +126,18 @@ def add_parsers(sub) -> None:
                                     "check its statements about literature values (context); "
                                     "regenerate the figures and write a self-contained HTML "
                                     "report and validation.json. Exit status 0 when every "
-                                    "reproduction check agrees, 1 when one does not.")
+                                    "reproduction check agrees, 1 when one does not.",
+                        formatter_class=argparse.RawDescriptionHelpFormatter,
+                        epilog="Examples:\n"
+                               "  tactile validate\n"
+                               "  tactile validate --only skin.,probe. --output skin-check\n"
+                               "  tactile validate --only texture. --format json")
     va.add_argument("--output", default="tactile-validation", metavar="DIR",
-                    help="directory for report.html and validation.json "
-                         "(default ./tactile-validation)")
-    va.add_argument("--only", metavar="IDS", help="comma-separated check ids or id prefixes")
+                    help="folder for report.html, validation.json and the figures "
+                         "(default: ./%(default)s)")
+    va.add_argument("--only", metavar="IDS",
+                    help="comma-separated check ids or id prefixes, e.g. skin.,probe. "
+                         "(default: every check; the ids are in validation.json)")
     va.add_argument("--progress", action="store_true",
                     help="show the progress bar even when stderr is not a terminal")
     add_calibration(va)

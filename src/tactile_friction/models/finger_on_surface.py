@@ -336,7 +336,8 @@ def finger_on_surface(surface, normal_load, *, work_of_adhesion=DEFAULT_WORK_OF_
         inputs={k: flat(v) for k, v in checked.items()},      # each input as checked once
         contact_ratio=real_area / a0, relative_indentation=rel,
         indentation_over_radius=rel**2, summits_in_scan=n_scan,
-        separation=tot["separation"], scan_over_ridge_area=patch.area / a1, **state)
+        separation=tot["separation"], scan_over_ridge_area=patch.area / a1,
+        fingerpad_load=f1, **state)
     flags = np.broadcast_to(flags, f1.shape)
 
     inputs = {"normal_load": normal_load, "work_of_adhesion": work_of_adhesion,

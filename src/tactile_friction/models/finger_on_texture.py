@@ -352,7 +352,7 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         relative_indentation=out["relative_indentation"],
         indentation_over_radius=out.pop("indentation_over_radius"), spacing=lam, tip_radius=r,
         ridge_width=2.0 * fp.ridge_half_width, asperity_indentation=out["asperity_indentation"],
-        saddle_depth=depth, **state)
+        saddle_depth=depth, fingerpad_load=f, **state)
 
     inputs = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
               "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,

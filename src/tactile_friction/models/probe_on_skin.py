@@ -35,7 +35,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import integrate
 
 from ..contact.hertz import hertz_indentation_from_contact_radius, hertz_max_pressure
 from ..contact.jkr import apparent_load, pull_off_force
@@ -178,6 +177,8 @@ def real_contact_area_integral(probe_radius, normal_load, macro_law: PowerLaw,
         f_i = 1.5 * f / (eta * area0) * c                       # load per plateau, Eq 2.17
         a_i = np.pi * ki**2 * f_i**q                            # plateau area, Eq 2.18
         return a_i * eta * 2.0 * np.pi * (a0 * np.sin(theta)) * a0 * c   # Eq 2.20, dr = a0 c dθ
+
+    from scipy import integrate  # here: importing the chains needs no scipy
 
     value, _ = integrate.quad_vec(integrand, 0.0, np.pi / 2, epsrel=epsrel, epsabs=0.0)
     return value if np.ndim(normal_load) else float(value[0])

@@ -1,0 +1,162 @@
+"""Lists and ranges in ``predict``, ``skin modulus``, ``skin contact`` and ``probe`` (issue 14,
+conventions page): element by element, a table with one row per value, JSON arrays; and the
+API's keyword suggestions and absurd-input flags."""
+
+import json
+
+import numpy as np
+import pytest
+
+import tactile_friction as tf
+from tactile_friction.models.probe_on_skin import probe_on_forearm
+from tactile_friction.skin import skin_preset
+from tactile_friction.skin.skin import forearm_skin_at
+
+from .reference import run_cli as run
+
+
+def _json(*argv):
+    out = run(*argv, "--format", "json")
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout)
+
+
+def test_predict_load_range_is_linear_and_matches_the_api():
+    d = _json("predict", "--texture", "R5-L20", "--load", "0.2N:5N:6")
+    loads = np.linspace(0.2, 5.0, 6)
+    assert d["inputs"]["normal_load"] == pytest.approx(loads, rel=1e-12)
+    api = tf.predict(texture="R5-L20", normal_load=loads)
+    assert d["friction_coefficient"] == pytest.approx(api.friction_coefficient, rel=1e-12)
+    # friction falls with load on the fingerpad (Thesis Ch 3: adhesion's share falls)
+    assert np.all(np.diff(d["friction_coefficient"]) < 0)
+
+
+def test_predict_table_has_one_row_per_value_and_names_the_varied_input():
+    out = run("predict", "--texture", "R5-L20", "--load", "0.2N:5N:6")
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.splitlines()
+    header = next(i for i, ln in enumerate(lines) if ln.split()[:2] == ["F", "mu"])
+    rows = lines[header + 1:header + 7]
+    assert [r.split()[0] + " " + r.split()[1] for r in rows][0] == "200 mN"
+    assert rows[-1].split()[:2] == ["5", "N"]
+    mus = [float(r.split()[2]) for r in rows]
+    expected = tf.predict(texture="R5-L20", normal_load=np.linspace(0.2, 5, 6))
+    assert mus == pytest.approx(expected.friction_coefficient, abs=5e-4)   # printed .3f
+    assert "F = " not in lines[0]            # the varied input is a column, not in the title
+
+
+def test_predict_lists_broadcast_element_by_element():
+    d = _json("predict", "--tip-radius", "2um,5um,10um", "--spacing", "50um",
+              "--load", "1N,2N,3N")
+    api = tf.predict(tip_radius=[2e-6, 5e-6, 10e-6], spacing=50e-6, normal_load=[1, 2, 3])
+    assert d["friction_coefficient"] == pytest.approx(api.friction_coefficient, rel=1e-12)
+    assert len(d["valid"]) == 3 and len(d["warnings"]) == 3
+
+
+def test_predict_lists_of_different_lengths_are_refused_naming_both():
+    out = run("predict", "--texture", "R5-L20", "--load", "1N,2N", "--spacing",
+              "10um,20um,30um")
+    assert out.returncode == 2
+    assert "--load has 2 values" in out.stderr and "--spacing has 3 values" in out.stderr
+    assert "Traceback" not in out.stderr and len(out.stderr.strip().splitlines()) == 1
+
+
+def test_predict_list_of_a_one_per_call_option_matches_single_calls():
+    """A countersurface modulus or a law parameter is one value per chain call: each row is
+    computed on its own and the rows joined, the same numbers as one call per value."""
+    d = _json("predict", "--texture", "R5-L20", "--countersurface-young-modulus",
+              "5MPa,50MPa,1GPa", "--countersurface-poisson", "0.45")
+    singles = [tf.predict(texture="R5-L20", countersurface_young_modulus=e,
+                          countersurface_poisson_ratio=0.45).friction_coefficient
+               for e in (5e6, 50e6, 1e9)]
+    assert d["friction_coefficient"] == pytest.approx(singles, rel=1e-12)
+    assert singles[0] > singles[1] > singles[2]     # a softer countersurface: more real area
+    d = _json("predict", "--texture", "R5-L20", "--shear-law", "pressure",
+              "--intrinsic-shear-strength", "0.5MPa,1MPa", "--pressure-coefficient", "0.5")
+    singles = [tf.predict(texture="R5-L20", shear_law="pressure", intrinsic_shear_strength=t,
+                          pressure_coefficient=0.5).friction_coefficient for t in (5e5, 1e6)]
+    assert d["friction_coefficient"] == pytest.approx(singles, rel=1e-12)
+
+
+def test_predict_samples_with_a_list_is_refused():
+    out = run("predict", "--texture", "R5-L20", "--load", "1N,2N", "--samples", "10")
+    assert out.returncode == 2 and "--samples" in out.stderr
+
+
+def test_skin_modulus_list_and_log_range():
+    skin = skin_preset("forearm-dry")
+    d = _json("skin", "modulus", "--length-scale", "1um,10um,100um")
+    assert d["effective_modulus"] == pytest.approx(skin.modulus(np.array([1e-6, 1e-5, 1e-4])),
+                                                   rel=1e-12)
+    d = _json("skin", "modulus", "--length-scale", "1um:10mm:5:log")
+    assert d["length_scale"] == pytest.approx(np.geomspace(1e-6, 1e-2, 5), rel=1e-12)
+    d = _json("skin", "modulus", "--length-scale", "1um:10mm:5")      # linear by default
+    assert d["length_scale"] == pytest.approx(np.linspace(1e-6, 1e-2, 5), rel=1e-12)
+
+
+def test_skin_contact_lists_broadcast_and_lengths_checked():
+    d = _json("skin", "contact", "--probe-radius", "1mm,2mm,4mm", "--load", "0.1N")
+    skin = skin_preset("forearm-dry")
+    ref = skin.contact(np.array([1e-3, 2e-3, 4e-3]), 0.1)
+    assert d["contact_radius"] == pytest.approx(ref.contact_radius, rel=1e-10)
+    out = run("skin", "contact", "--probe-radius", "1mm,2mm", "--load", "0.1N,0.2N,0.3N")
+    assert out.returncode == 2 and "--probe-radius has 2 values" in out.stderr
+
+
+def test_probe_radius_list_is_one_fit_per_radius():
+    d = _json("probe", "--probe-radius", "2mm,5mm", "--load-range", "0.01N:2N:20",
+              "--skin", "cleaned")
+    assert np.shape(d["friction_force"]) == (2, 20)
+    for i, r in enumerate((2e-3, 5e-3)):
+        ref = probe_on_forearm(r, np.linspace(0.01, 2.0, 20), shear_strength=10e3,
+                               loss_fraction=0.3, work_of_adhesion=0.0,
+                               skin=forearm_skin_at(42.0), hydration=42.0)
+        assert d["exponent_n"][i] == pytest.approx(ref.exponent_n, rel=1e-10)
+    out = run("probe", "--probe-radius", "2mm,5mm", "--load-range", "0.01N:2N",
+              "--shear-strength", "5kPa,10kPa,20kPa")
+    assert out.returncode == 2 and "--shear-strength has 3 values" in out.stderr
+    out = run("probe", "--probe-radius", "5mm", "--load-range", "0.01N:2N",
+              "--shear-strength", "5kPa:25kPa:3")
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.count("\n") >= 5 and " tau " in out.stdout.splitlines()[1] + " "
+
+
+def test_probe_load_range_is_linear_unless_log():
+    d = _json("probe", "--probe-radius", "5mm", "--load-range", "0.01N:2N:5")
+    assert d["normal_load"] == pytest.approx(np.linspace(0.01, 2, 5), rel=1e-12)
+    d = _json("probe", "--probe-radius", "5mm", "--load-range", "0.01N:2N:5:log")
+    assert d["normal_load"] == pytest.approx(np.geomspace(0.01, 2, 5), rel=1e-12)
+
+
+@pytest.mark.parametrize(("kwargs", "fragment"), [
+    ({"load": 1.0}, "'load': did you mean 'normal_load'"),
+    ({"tip_raduis": 5e-6}, "did you mean 'tip_radius'"),
+    ({"W12": 0.02}, "did you mean 'work_of_adhesion'"),
+    ({"pressure_coefficient": 0.1}, "give shear_law='pressure' with it"),
+    ({"shear_law": "pressure", "intrinsic_shear_strength": 1e5, "pressure_coeff": 0.1},
+     "did you mean 'pressure_coefficient'"),
+])
+def test_unknown_keyword_suggests_the_name(kwargs, fragment):
+    with pytest.raises(tf.InputError, match=fragment.replace("(", r"\(")):
+        tf.predict(texture="R5-L20", **kwargs)
+
+
+def test_kilonewton_load_on_a_fingerpad_is_invalid_with_its_reason():
+    r = tf.predict(texture="R5-L20", normal_load=[1.0, 49.0, 51.0, 1000.0])
+    grip = [any("above 50 N" in w for w in ws) for ws in r.warnings]
+    assert grip == [False, False, True, True]
+    assert not r.valid[2] and not r.valid[3]
+    out = run("predict", "--texture", "R5-L20", "--load", "1kN")
+    assert out.returncode == 0 and "valid: NO" in out.stdout and "above 50 N" in out.stdout
+
+
+def test_a_tip_radius_of_metres_is_never_valid():
+    for spacing in (50e-6, 10.0):
+        r = tf.predict(tip_radius=5.0, spacing=spacing)
+        assert not r.valid and any(w.startswith("invalid") for w in r.warnings)
+
+
+def test_lists_of_texts_in_the_api():
+    r = tf.predict(tip_radius=["2 um", "5um"], spacing="50 um", normal_load=["1 N", "500 mN"])
+    ref = tf.predict(tip_radius=[2e-6, 5e-6], spacing=50e-6, normal_load=[1.0, 0.5])
+    assert r.friction_coefficient == pytest.approx(ref.friction_coefficient, rel=1e-12)
