@@ -1096,8 +1096,8 @@ def _add_variability(sub) -> None:
                     help="also compute the Sobol indices of every varied input (default: off)")
     va.add_argument("--base-samples", type=integer("--base-samples", 1, 100_000), default=256,
                     metavar="N",
-                    help="N of the Saltelli design of --sensitivity, a power of 2 (N (2D + 2) "
-                         "evaluations) (default: 256)")
+                    help="N of the Saltelli design of --sensitivity, a whole number, a power of 2 "
+                         "(N (2D + 2) evaluations) (default: 256)")
     add_finger(va)
     add_calibration(va)
     add_format(va)

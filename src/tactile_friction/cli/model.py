@@ -879,8 +879,8 @@ def _add_probe(sub) -> None:
                     help="the loads of the fit, linear unless ':log', e.g. 0.01N:2N or "
                          "0.01N:2N:50:log (default: none; COUNT defaults to --points)")
     pr.add_argument("--case", type=int, metavar="N",
-                    help="a literature case of Table 2.2, 1 to 9: its probe radius, load range "
-                         "and skin state (default: none)")
+                    help="a literature case of Table 2.2, a whole number from 1 to 9: its probe "
+                         "radius, load range and skin state (default: none)")
     add_skin_state(pr, default=None)     # normal, or the state of --case
     pr.add_argument("--work-of-adhesion", metavar="ENERGY",
                     help="W12, e.g. 20mN/m, overrides --skin (default: the skin state's)"
