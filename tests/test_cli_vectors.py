@@ -160,3 +160,51 @@ def test_lists_of_texts_in_the_api():
     r = tf.predict(tip_radius=["2 um", "5um"], spacing="50 um", normal_load=["1 N", "500 mN"])
     ref = tf.predict(tip_radius=[2e-6, 5e-6], spacing=50e-6, normal_load=[1.0, 0.5])
     assert r.friction_coefficient == pytest.approx(ref.friction_coefficient, rel=1e-12)
+
+
+@pytest.mark.parametrize("argv", [
+    ["--load", "1N,1N"], ["--tip-radius", "5um,5um"], ["--work-of-adhesion", "20mN/m,20mN/m"],
+    ["--loss-fraction", "0.5,0.5"], ["--hydration", "42AU,42AU"],
+    ["--skin", "cleaned", "--hydration", "42AU,97AU"], ["--hydration", "10AU,20AU"],
+])
+def test_lists_of_equal_values_print_a_table(argv):
+    """A list whose values (or whose derived inputs) are all equal is still a list of rows."""
+    out = run("predict", "--texture", "R5-L20", *argv)
+    assert out.returncode == 0, out.stderr
+    header = next(ln for ln in out.stdout.splitlines() if " mu " in f" {ln} ")
+    rows = out.stdout.splitlines()
+    start = rows.index(header)
+    assert len([r for r in rows[start + 1:start + 3] if r.strip()]) == 2
+
+
+def test_constant_law_with_a_list_of_shear_strengths():
+    d = _json("predict", "--texture", "R5-L20", "--shear-law", "constant", "--shear-strength",
+              "1MPa,2MPa")
+    ref = tf.predict(texture="R5-L20", shear_strength=[1e6, 2e6])
+    assert d["friction_coefficient"] == pytest.approx(ref.friction_coefficient, rel=1e-12)
+    api = tf.predict(texture="R5-L20", shear_law="constant", shear_strength=[1e6, 2e6])
+    assert api.friction_coefficient == pytest.approx(ref.friction_coefficient, rel=1e-12)
+    with pytest.raises(tf.InputError, match="intrinsic_shear_strength = .*one value per call"):
+        tf.predict(texture="R5-L20", shear_law="pressure", intrinsic_shear_strength=[1e5, 2e5],
+                   pressure_coefficient=0.1)
+
+
+def test_json_keeps_a_list_input_a_list_in_both_paths():
+    one_call = _json("predict", "--texture", "R5-L20", "--load", "1N,1N")
+    per_row = _json("predict", "--texture", "R5-L20", "--countersurface-young-modulus",
+                    "20MPa,30MPa", "--countersurface-poisson", "0.45", "--load", "1N,1N")
+    assert one_call["inputs"]["normal_load"] == [1.0, 1.0]
+    assert per_row["inputs"]["normal_load"] == [1.0, 1.0]
+    probe = _json("probe", "--probe-radius", "2mm,5mm", "--load-range", "0.01N:2N:5")
+    assert probe["loads"] == probe["normal_load"] and np.shape(probe["loads"]) == (2, 5)
+
+
+@pytest.mark.parametrize(("argv", "flag"), [
+    (["predict", "--texture", "R5-L20", "--load", "0.2N:5N:100000000"], "--load"),
+    (["skin", "modulus", "--length-scale", "1um:1mm:200000"], "--length-scale"),
+    (["probe", "--probe-radius", "1mm:10mm:5000", "--load-range", "0.01N:2N"],
+     "--probe-radius"),
+])
+def test_huge_ranges_are_refused_before_they_are_made(argv, flag):
+    out = run(*argv)
+    assert out.returncode == 2 and flag in out.stderr and "tactile sweep" in out.stderr

@@ -442,3 +442,24 @@ def test_heatmap_axes_in_the_units_typed_and_log_only_when_log_spaced(tmp_path):
               "--plot", str(png))
     assert out.returncode == 0, out.stderr
     assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_sweep_texture_takes_its_material_as_predict_does():
+    """``sweep --texture TPU1`` sweeps on moulded TPU (the preset's material), as ``predict``
+    does; ``--countersurface rigid`` gives the thesis's rigid countersurface."""
+    import tactile_friction as tf
+
+    loads = [0.5, 1.0, 2.0]
+    out = run("sweep", "--texture", "TPU1", "--load", "0.5N,1N,2N", "--format", "json")
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    mu = np.asarray(d["fields"]["friction_coefficient"], dtype=float).ravel()
+    ref = tf.predict(texture="TPU1", normal_load=loads).friction_coefficient
+    assert mu == pytest.approx(ref, rel=1e-12)
+    rigid = json.loads(run("sweep", "--texture", "TPU1", "--load", "0.5N,1N,2N",
+                           "--countersurface", "rigid", "--format", "json").stdout)
+    ref_rigid = tf.predict(texture="TPU1", normal_load=loads,
+                           countersurface="rigid").friction_coefficient
+    assert np.asarray(rigid["fields"]["friction_coefficient"], float).ravel() == pytest.approx(
+        ref_rigid, rel=1e-12)
+    assert np.all(ref > ref_rigid)      # the compliant TPU adds real contact area

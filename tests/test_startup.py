@@ -52,6 +52,7 @@ def test_every_help_imports_no_heavy_package():
     ["predict", "--tip-radius", "5um", "--spacing", "50um", "--load", "500mN", "--format",
      "json"],
     ["predict", "--texture", "R5-L50", "--skin", "damp", "--work-of-adhesion", "30 mN/m"],
+    ["predict", "--texture", "R5-L20", "--hydration", "42AU,97AU", "--load", "0.2N:5N:2:log"],
 ])
 def test_plain_predict_imports_no_heavy_package(argv):
     code = ("from tactile_friction.cli import main\n"
@@ -84,13 +85,18 @@ def test_stored_default_calibration_is_the_refit():
     regenerate with ``python -m tactile_friction.calibration`` when this fails."""
     from tactile_friction.calibration import best_calibration, fit_default
 
-    stored, fresh = best_calibration(), fit_default()
-    assert stored.shear_law.name == fresh.shear_law.name
-    for k, v in fresh.shear_law.parameters().items():
-        assert stored.shear_law.parameters()[k] == pytest.approx(v, rel=1e-9), k
-    assert stored.loss_fraction == fresh.loss_fraction
-    assert stored.loo_mean_abs_relative_error == pytest.approx(
-        fresh.loo_mean_abs_relative_error, rel=1e-9)
-    assert stored.provenance == fresh.provenance
-    assert (stored.points, stored.finger, stored.countersurface) == \
-        (fresh.points, fresh.finger, fresh.countersurface)
+    stored, fresh = best_calibration().as_json(), fit_default().as_json()
+    assert set(stored) == set(fresh)
+
+    def same(a, b, where):
+        if isinstance(b, dict):
+            assert isinstance(a, dict) and set(a) == set(b), where
+            for k in b:
+                same(a[k], b[k], f"{where}.{k}")
+        elif isinstance(b, float):
+            assert a == pytest.approx(b, rel=1e-9), where
+        else:
+            assert a == b, where
+
+    same(stored, fresh, "calibration")
+    assert stored["shear_law"] == "effective-load" and stored["points"] == 5

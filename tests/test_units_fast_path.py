@@ -162,13 +162,23 @@ def test_a_prefix_divides_exactly():
 
 @pytest.mark.parametrize("unit, target", [
     ("meter", "m"), ("micrometer", "m"), ("newton", "N"), ("inch", "m"), ("lbf", "N"),
-    ("AU", "AU"), ("min", "s"), ("h", "s"), ("degC", "K"), ("degF", "K"), ("cd", "cd"),
+    ("min", "s"), ("h", "s"), ("degC", "K"), ("degF", "K"), ("cd", "cd"),
     ("Gy", "Gy"), ("T", "T"), ("dam", "m"), ("Em", "m"), ("am", "m"), ("mm^(1/3)", "m^(1/3)"),
     ("m^(1/3)", "m^(1/3)"), ("mm^(1/2)", "m^(1/2)"), ("mm²", "m^2"), ("deg", "rad"),
     ("Å", "m"), ("u", "kg"), ("um", "AU"), ("N", "rad"), ("m_e", "kg"), ("Nm", "J"),
 ])
 def test_other_units_go_to_pint(unit, target):
     assert units._fast_factor(_spelling(unit), target) is None
+
+
+def test_a_corneometer_reading_is_read_without_pint_as_pint_reads_it(request):
+    """``--hydration 70AU`` (the conventions page's unit) takes the fast path: AU to AU is
+    the reading itself, the same float as pint's conversion."""
+    assert units._fast_factor("AU", "AU") == ("factor", 1.0)
+    texts = [("70 AU", "AU"), ("42AU", "AU"), ("97.5 AU", "AU")]
+    fast = _read_all(texts)
+    request.getfixturevalue("pint_path")
+    assert _read_all(texts) == fast
 
 
 @pytest.mark.parametrize("word, meaning", [

@@ -252,7 +252,14 @@ def _settle_now(skin, hydration, countersurface, countersurface_young_modulus,
         _check_keywords(shear_parameters, shear_law)
     tau = None if shear_strength is None else as_si(shear_strength, "shear_strength", "Pa",
                                                     min_inclusive=True)
-    if shear_law == "constant":      # the constant law by name: its parameter is shear_strength
+    arrays = [k for k, v in shear_parameters.items() if np.ndim(v)]
+    if arrays:
+        raise InputError(f"{', '.join(arrays)} = {shear_parameters[arrays[0]]!r}: a law's "
+                         f"parameter takes one value per call (give the values one call at a "
+                         f"time; 'tactile predict' does so for a list)")
+    if shear_law == "constant" and tau is not None and np.ndim(tau):
+        law = None                   # the constant law of an array of shear strengths
+    elif shear_law == "constant":    # the constant law by name: its parameter is shear_strength
         law, tau = make_shear_law("constant", **({} if tau is None else {"shear_strength": tau}),
                                   **shear_parameters), None
     else:

@@ -276,7 +276,8 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, defaults
     common = {"work_of_adhesion": v["work_of_adhesion"], "shear_strength": tau,
               "shear_law": None if tau is not None else law,
               "loss_fraction": v["loss_fraction"], "finger": finger,
-              "hydration": v["hydration"]}
+              "hydration": v["hydration"],
+              "countersurface_modulus": defaults.get("countersurface_modulus")}
     if surface is None:
         res = finger_on_texture(v["tip_radius"], v["spacing"], v["normal_load"], **common)
         fields = _FIELDS
@@ -305,7 +306,8 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, defaults
                                work_of_adhesion=v["work_of_adhesion"],
                                loss_fraction=v["loss_fraction"],
                                finger=finger, skin=defaults["skin"],
-                               hydration=v["hydration"])
+                               hydration=v["hydration"],
+                               countersurface_modulus=defaults.get("countersurface_modulus"))
         out["friction_coefficient_p05"] = np.broadcast_to(band.p05, (n,))
         out["friction_coefficient_median"] = np.broadcast_to(band.median, (n,))
         out["friction_coefficient_p95"] = np.broadcast_to(band.p95, (n,))
@@ -313,7 +315,7 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, defaults
 
 
 def _plan(axes, fixed, *, chunk_points, samples, seed, finger, shear_law, calibration, skin,
-          surface, workers, scheduler):
+          surface, workers, scheduler, countersurface_modulus=None):
     """Checked inputs of a sweep: (task, shape, bounds, block shape, coordinates, units,
     attributes, workers)."""
     fixed = dict(fixed or {})
@@ -371,7 +373,8 @@ def _plan(axes, fixed, *, chunk_points, samples, seed, finger, shear_law, calibr
                 "work_of_adhesion": settled.work_of_adhesion,
                 "hydration": settled.hydration, "state_by_skin": states,
                 "references": (*settled.normal_reference(),
-                               skin_condition(skin).lipid_film), "skin": skin}
+                               skin_condition(skin).lipid_film), "skin": skin,
+                "countersurface_modulus": _countersurface(countersurface_modulus)}
     shape = tuple(v.size for v in axes.values())
     block, bounds = _blocks(shape, chunk_points)
     task = _Task(axes, fixed, shape, law, fp, samples, seed, defaults, surface)
@@ -397,8 +400,20 @@ def _plan(axes, fixed, *, chunk_points, samples, seed, finger, shear_law, calibr
                   "version": __version__, "finger": fp.name,
                   "fixed": repr({k: v for k, v in fixed.items()}),
                   "calibration": provenance or "given", "samples": samples,
+                  "countersurface_modulus": "rigid"
+                  if defaults["countersurface_modulus"] is None
+                  else defaults["countersurface_modulus"],
                   "seed": "none" if seed is None else str(seed)})
     return _Plan(task, shape, bounds, block, axes, names, units, attrs, int(workers), scheduler)
+
+
+def _countersurface(modulus):
+    """The countersurface's reduced modulus [Pa] checked once (None or inf: rigid)."""
+    if modulus is None or (isinstance(modulus, float) and modulus == math.inf):
+        return None
+    from .units import as_si
+
+    return float(as_si(modulus, "countersurface_modulus", "Pa"))
 
 
 @dataclasses.dataclass
@@ -437,7 +452,8 @@ class _Plan:
 def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
           progress: bool = False, scheduler: str | None = None, workers: int | None = None,
           samples: int = 0, seed=None, finger: Fingerpad | str = "thesis-index",
-          shear_law=None, calibration=None, skin: str = "normal", surface=None):
+          shear_law=None, calibration=None, skin: str = "normal", surface=None,
+          countersurface_modulus: float | None = None):
     """Evaluate the chain on the outer product of ``axes`` (see the module docstring).
 
     With ``surface`` (a topography) the rough-surface chain (``models.finger_on_surface``)
@@ -478,6 +494,9 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
         neither swept nor fixed (and no ``skin`` axis is given).
     surface : SurfacePatch or SummitLadder, optional
         A measured or generated rough surface instead of the regular texture.
+    countersurface_modulus : float, optional
+        Reduced modulus E/(1 - nu^2) of the countersurface [Pa], in series with the skin
+        (Eq 2.7, as in :func:`tactile_friction.predict`); rigid when None.
 
     Returns
     -------
@@ -487,7 +506,8 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
 
     plan = _plan(axes, fixed, chunk_points=chunk_points, samples=samples, seed=seed,
                  finger=finger, shear_law=shear_law, calibration=calibration, skin=skin,
-                 surface=surface, workers=workers, scheduler=scheduler)
+                 surface=surface, workers=workers, scheduler=scheduler,
+                 countersurface_modulus=countersurface_modulus)
     total = math.prod(plan.shape)
     arrays: dict[str, np.ndarray] = {}
     for start, stop, out in plan.results(progress):
@@ -509,7 +529,8 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
                 chunk_points: int = 200_000, progress: bool = False,
                 scheduler: str | None = None, workers: int | None = None, samples: int = 0,
                 seed=None, finger: Fingerpad | str = "thesis-index", shear_law=None,
-                calibration=None, skin: str = "normal", surface=None) -> dict:
+                calibration=None, skin: str = "normal", surface=None,
+                countersurface_modulus: float | None = None) -> dict:
     """Evaluate the chain on the outer product of ``axes`` into a netCDF4/HDF5 file at ``path``.
 
     The same grid, variables and attributes as :func:`sweep`, written block by block as the
@@ -523,7 +544,7 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
     path : str or os.PathLike
         The file written (h5netcdf); the caller moves it into place (``fileio.atomic_path``).
     axes, fixed, chunk_points, progress, scheduler, workers, samples, seed, finger, shear_law,
-    calibration, skin, surface
+    calibration, skin, surface, countersurface_modulus
         As for :func:`sweep`.
     encoding : {"float64", "float32"}
         Floating-point type of the result fields in the file (float32 halves it; the model
@@ -550,7 +571,8 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
                          "1 to 9")
     plan = _plan(axes, fixed, chunk_points=chunk_points, samples=samples, seed=seed,
                  finger=finger, shear_law=shear_law, calibration=calibration, skin=skin,
-                 surface=surface, workers=workers, scheduler=scheduler)
+                 surface=surface, workers=workers, scheduler=scheduler,
+                 countersurface_modulus=countersurface_modulus)
     dtypes = {k: encoding for k in plan.names}
     dtypes.update(validity_flags="int64", valid="int8")
     plan.task.encoder = _Encoder(dtypes, math.prod(plan.block), compression_level)

@@ -589,6 +589,8 @@ def _fast_factor(spelling: str, target: str) -> tuple[str, Any] | None:
         are), None when either text is out of the fast path or the factor is not a whole power
         of ten (``mm^(1/2)`` to ``m^(1/2)``): pint converts those.
     """
+    if spelling == "AU" and target == "AU":     # a Corneometer reading as such (--hydration)
+        return "factor", 1.0
     src = _fast_unit(spelling)
     if src is None:
         return None

@@ -165,7 +165,7 @@ LIMITS: dict[str, Limit] = {limit.key: limit for limit in (
           "contact, which the fingerpad would not reach all of",
           "the scan is larger than the fingerpad's ridge contact: its long waviness is treated "
           "as reachable by one ridge plane", "scan_over_ridge_area", ">"),
-    Limit(1 << 30, "load_above_grip", "normal load on the fingerpad", "<= 50 N", 50.0,
+    Limit(1 << 56, "load_above_grip", "normal load on the fingerpad", "<= 50 N", 50.0,
           "invalid", "Thesis Ch 1.2: tactile loads are 'in the order of several Newtons', as "
           "opposed to grip, where loads up to 50 N may be applied; above that no fingerpad "
           "bears the load and the fingerpad's contact law (Eq 3.2, inkpad areas near 1 N) is "
@@ -218,6 +218,11 @@ LIMITS.update({f"non_finite_result_{name}": Limit(
     f"{name} is not finite although the inputs are: the inputs are far outside the scales "
     f"the model describes", name, "not finite") for i, name in enumerate(RESULT_FIELDS)})
 
+# every limit its own bit (the named input flags grow from 2^16, the result flags from 2^40;
+# limits added later take bits from 2^56 on)
+if len({lim.bit for lim in LIMITS.values()}) != len(LIMITS) or any(
+        lim.bit >= 1 << 63 for lim in LIMITS.values()):
+    raise RuntimeError("validity.LIMITS: every limit needs its own bit below 2^63")
 INVALID_MASK = sum(lim.bit for lim in LIMITS.values() if lim.severity == "invalid")
 #: The limits :func:`evaluate_limits` tests on its quantities, in table order.
 _TESTED = tuple(lim for lim in LIMITS.values() if lim.comparison != "not finite")

@@ -488,6 +488,17 @@ def _sweep_inline(args, axes: dict, fixed: dict, options: dict) -> int:
     return 0
 
 
+def _sweep_countersurface(args):
+    """The reduced modulus [Pa] of the sweep's countersurface (None: rigid): ``--countersurface``,
+    else the ``--texture`` preset's material (as ``predict`` takes it), else rigid."""
+    from ..bodies import texture_preset
+    from ..bodies.countersurface import resolve_countersurface
+
+    material = getattr(args, "texture", None) and texture_preset(args.texture).material
+    cs = resolve_countersurface(args.countersurface, default=material or None)
+    return None if cs.reduced_modulus == float("inf") else float(cs.reduced_modulus)
+
+
 def run_sweep(args) -> int:
     """``tactile sweep``: the model over a grid, written as netCDF4 (h5netcdf).
 
@@ -509,7 +520,8 @@ def run_sweep(args) -> int:
     options = dict(chunk_points=args.chunk_points, progress=args.progress or None,
                    scheduler=args.scheduler, workers=args.workers, samples=args.samples,
                    seed=args.seed, finger=args.finger, calibration=args.calibration,
-                   skin=skins[0] if len(skins) == 1 else "normal", surface=surface)
+                   skin=skins[0] if len(skins) == 1 else "normal", surface=surface,
+                   countersurface_modulus=_sweep_countersurface(args))
     dims = [k for k, v in axes.items() if len(v) > 1]
     if args.plot and len(dims) >= 2:
         _plot_axes(args, dims)          # a bad --plot-axes is refused before the sweep runs
@@ -960,9 +972,12 @@ def _add_sweep(sub) -> None:
                         help=f"{what}: a value, a list or a range, e.g. {example} "
                              f"(default: {default})")
     sw.add_argument("--texture", metavar="PRESET",
-                    help="a texture preset (R5-L20, R2-L20, R10-L100 ...) for the tip radius and "
-                         "spacing not given or swept; only its geometry is used: the sweep's "
-                         "countersurface is rigid (default: none)")
+                    help="a texture preset (R5-L20, R2-L20, R10-L100, TPU1 ...) for the tip "
+                         "radius and spacing not given or swept, and its material as the "
+                         "countersurface (default: none)")
+    sw.add_argument("--countersurface", metavar="MATERIAL",
+                    help="countersurface material: rigid, 'stainless steel', glass, PP, TPU, "
+                         "silicone (default: the --texture preset's material, else rigid)")
     from .surface import add_surface_source
 
     add_surface_source(sw)

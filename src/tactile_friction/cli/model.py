@@ -62,16 +62,38 @@ def _vector_inputs(args) -> tuple[dict, dict]:
         text = _arg_text(args, flag)
         if text is None:
             continue
-        v = quantity_or_range(text, flag, unit, **limits)
+        v = _values(text, flag, unit, **limits)
         values[key] = v
         if np.ndim(v):
             lengths[flag] = len(v)
     return values, lengths
 
 
-def _check_lengths(lengths: dict) -> int:
+#: The most values a list or range of ``predict``, ``skin`` or ``probe`` may hold (one table
+#: row each); larger grids are ``tactile sweep --output``'s.
+MAX_ROWS = 100_000
+#: The most probe configurations (one fit over the load range each).
+MAX_PROBE_ROWS = 1_000
+
+
+def _values(text: str, flag: str, unit: str, *, limit: int = MAX_ROWS, **limits):
+    """One value, a list or a range (:func:`quantity_or_range`); a range's COUNT above
+    ``limit`` is refused before its values are made."""
+    parts = text.split(":") if isinstance(text, str) else []
+    if len(parts) >= 3 and parts[2].strip().isdigit() and int(parts[2].strip()[:12]) > limit:
+        raise InputError(f"{flag} = {text!r}: COUNT {parts[2].strip()} is more than the "
+                         f"{limit} values printed as rows; for a larger grid use "
+                         f"'tactile sweep ... --output FILE.nc'")
+    return quantity_or_range(text, flag, unit, **limits)
+
+
+def _check_lengths(lengths: dict, limit: int = MAX_ROWS) -> int:
     """The common length of the list and range options (conventions page: each of the same
-    length or of length 1), else an error naming them."""
+    length or of length 1), else an error naming them; at most ``limit`` values."""
+    for flag, n in lengths.items():
+        if n > limit:
+            raise InputError(f"{flag} has {n} values: at most {limit} are printed as rows; for "
+                             f"a larger grid use 'tactile sweep ... --output FILE.nc'")
     sizes = set(lengths.values())
     if len(sizes) > 1:
         listed = ", ".join(f"{k} has {n} value{'s' if n > 1 else ''}" for k, n in lengths.items())
@@ -102,8 +124,10 @@ def _predict_inputs(args, surface: bool = False) -> dict:
         if np.ndim(v):
             lengths["--" + key.replace("_", "-")] = len(v)
     rows = _check_lengths(lengths)
+    # the constant law by name is --shear-strength itself (one value or a list)
+    shear_law = None if args.shear_law == "constant" else args.shear_law
     kwargs = dict(normal_load=values.pop("normal_load"), texture=args.texture, skin=args.skin,
-                  shear_law=args.shear_law, finger=args.finger,
+                  shear_law=shear_law, finger=args.finger,
                   deformation_load=args.deformation_load, calibration=args.calibration,
                   countersurface=args.countersurface,
                   shear_strength_at=args.shear_strength_at, **values, **law)
@@ -129,9 +153,10 @@ def _predict_rows(predict, kwargs: dict, one_per_call: tuple) -> dict:
         result = predict(**row)
         parts.append(result.to_dict() | {"_units": result.units()})
     joined = {k: [p[k] for p in parts] for k in parts[0] if k not in ("inputs", "_units")}
+    listed = {k for k, v in kwargs.items() if isinstance(v, np.ndarray) and v.ndim}
     joined["inputs"] = {k: ([p["inputs"].get(k) for p in parts]
-                            if any(p["inputs"].get(k) != parts[0]["inputs"].get(k)
-                                   for p in parts) else parts[0]["inputs"].get(k))
+                            if k in listed or any(p["inputs"].get(k) != parts[0]["inputs"].get(k)
+                                                  for p in parts) else parts[0]["inputs"].get(k))
                         for k in parts[0]["inputs"]}
     joined["_units"] = parts[0]["_units"]
     return joined
@@ -256,6 +281,8 @@ _INPUT_LABELS = (("tip_radius", "R", "m"), ("spacing", "spacing", "m"),
 
 
 def _shown(value, unit: str) -> str:
+    if isinstance(value, list):         # a list whose values are all equal: shown once
+        value = value[0]
     if unit == "AU":
         return f"{float(value):g} AU"
     if unit == "":
@@ -271,12 +298,12 @@ def _predict_title(inp: dict, varied: tuple = ()) -> str:
             parts.append(f"{label} = {_shown(inp[key], unit)}")
     skin = f"skin {inp['skin']}"
     if "hydration" not in varied:
-        skin += f" at {inp['hydration']:g} AU"
+        skin += f" at {_shown(inp['hydration'], 'AU')}"
     if "work_of_adhesion" not in varied:
-        skin += f" (W12 = {format_quantity(inp['work_of_adhesion'], 'N/m')})"
+        skin += f" (W12 = {_shown(inp['work_of_adhesion'], 'N/m')})"
     parts.append(skin)
     if "loss_fraction" not in varied:
-        parts.append(f"beta = {inp['loss_fraction']:.3g}")
+        parts.append(f"beta = {_shown(inp['loss_fraction'], '')}")
     cs = inp.get("countersurface")
     parts.append(f"countersurface {cs if isinstance(cs, str) else 'as listed'}")
     parts.append(f"finger {inp['finger']}")
@@ -383,7 +410,8 @@ def run_skin_modulus(args) -> int:
         The parsed arguments, with ``argv`` (the command line after ``tactile``).
     """
     skin = _layered_skin(args)
-    a = quantity_or_range(args.length_scale, "--length-scale", "m")
+    a = _values(args.length_scale, "--length-scale", "m")
+    _check_lengths({"--length-scale": len(a)} if np.ndim(a) else {})
     e = skin.modulus(a, args.method)
     # the local exponent d ln E / d ln a of the chosen curve
     x = skin.local_exponent(a) if args.method == "thesis" else _log_slope(
@@ -428,11 +456,11 @@ def run_skin_contact(args) -> int:
         The parsed arguments, with ``argv`` (the command line after ``tactile``).
     """
     skin = _layered_skin(args)
-    r = quantity_or_range(args.probe_radius, "--probe-radius", "m")
+    r = _values(args.probe_radius, "--probe-radius", "m")
     if (args.load is None) == (args.indentation is None):
         raise InputError("give --load or --indentation (one of them)")
-    f = None if args.load is None else quantity_or_range(args.load, "--load", "N")
-    d = None if args.indentation is None else quantity_or_range(args.indentation,
+    f = None if args.load is None else _values(args.load, "--load", "N")
+    d = None if args.indentation is None else _values(args.indentation,
                                                                 "--indentation", "m")
     _check_lengths({flag: len(v) for flag, v in (("--probe-radius", r), ("--load", f),
                                                   ("--indentation", d)) if np.ndim(v)})
@@ -490,7 +518,7 @@ def _probe_case_inputs(args):
             case.skin
     if args.probe_radius is None or args.load_range is None:
         raise InputError("give --probe-radius and --load-range, or --case N (Table 2.2)")
-    return (quantity_or_range(args.probe_radius, "--probe-radius", "m"),
+    return (_values(args.probe_radius, "--probe-radius", "m", limit=MAX_PROBE_ROWS),
             parse_range(args.load_range, "--load-range", "N", default_count=args.points,
                         log=False), args.skin or "normal")
 
@@ -537,10 +565,10 @@ def run_probe(args) -> int:
     given = {"probe_radius": radius}
     for flag, (key, unit, limits) in _PROBE_VECTORS.items():
         text = getattr(args, key)
-        given[key] = cond.work_of_adhesion if text is None else quantity_or_range(
-            text, flag, unit, **limits)
+        given[key] = cond.work_of_adhesion if text is None else _values(
+            text, flag, unit, limit=MAX_PROBE_ROWS, **limits)
     lengths = {"--" + k.replace("_", "-"): len(v) for k, v in given.items() if np.ndim(v)}
-    rows = _check_lengths(lengths)
+    rows = _check_lengths(lengths, MAX_PROBE_ROWS)
 
     def one(i=None):
         pick = {k: (v[i] if i is not None and np.ndim(v) else v) for k, v in given.items()}
@@ -594,6 +622,7 @@ def _print_probe_rows(results: list, loads, cond, args) -> None:
     first = results[0][0]
     if args.format == "json":
         payload = {k: [getattr(r, k) for r, _ in results] for k in _PROBE_FIELDS}
+        payload["loads"] = payload["normal_load"]     # deprecated alias, as in one fit's JSON
         payload["inputs"] = {**{k: v for k, v in first.inputs.items()
                                 if k not in ("shear_strength", "loss_fraction",
                                              "work_of_adhesion", "probe_radius")},
@@ -880,7 +909,8 @@ def _add_probe(sub) -> None:
                          "0.01N:2N:50:log (default: none; COUNT defaults to --points)")
     pr.add_argument("--case", type=int, metavar="N",
                     help="a literature case of Table 2.2, a whole number from 1 to 9: its probe "
-                         "radius, load range and skin state (default: none)")
+                         "radius, load range (--points loads, log-spaced as the validation "
+                         "report takes them) and skin state (default: none)")
     add_skin_state(pr, default=None)     # normal, or the state of --case
     pr.add_argument("--work-of-adhesion", metavar="ENERGY",
                     help="W12, e.g. 20mN/m, overrides --skin (default: the skin state's)"

@@ -371,6 +371,8 @@
       load: `${loadText()}N`,
       skin: $("skin").value,
     };
+    // the countersurface chosen on the page (none chosen: rigid, the thesis's assumption)
+    if ($("countersurface").value) params.countersurface = $("countersurface").value;
     const seq = ++mapSeq;
     if (mapCtrl) mapCtrl.abort();         // a request in flight is for other inputs
     if (state.map && query(state.mapParams) === query(params)) {
@@ -619,9 +621,11 @@
     canvas.dataset.query = query(state.mapParams);
     const p = state.mapParams;
     const cs = state.prediction && state.prediction.inputs ? state.prediction.inputs.countersurface : null;
+    const mapCs = p.countersurface || "rigid";
     $("map-caption").textContent = `${label} from tactile sweep at F = ${p.load.replace("N", " N")}, `
-      + `skin ${p.skin}, on a rigid countersurface (tactile sweep has no countersurface option`
-      + `${cs && cs !== "rigid" ? `; the prediction is on ${cs}` : ""}); `
+      + `skin ${p.skin}, on ${mapCs === "rigid" ? "a rigid countersurface" : mapCs}`
+      + `${cs && cs !== mapCs ? ` (the prediction is on ${cs}: choose it as the countersurface `
+        + "to map it)" : ""}; `
       + `${tips.length} × ${spacings.length} log-spaced points, ${d.valid_points} valid; `
       + `hatched: outside the model's validity. Colours: ${logScale ? "log" : "linear"} scale over `
       + `the 2–98 % range of the valid cells (${fmt(lo)}–${fmt(hi)}), the end colours beyond it.`;
@@ -1053,7 +1057,7 @@
     $("load").addEventListener("input", onLoadInput);
     $("load").addEventListener("change", () => { scheduleMap(0); runTopography(); });
     $("skin").addEventListener("change", () => { schedulePredict(); scheduleMap(0); runTopography(); });
-    $("countersurface").addEventListener("change", schedulePredict);
+    $("countersurface").addEventListener("change", () => { schedulePredict(); scheduleMap(0); });
     $("band-toggle").addEventListener("change", schedulePredict);
     $("map-field").addEventListener("change", drawMap);
     const canvas = $("design-map");
