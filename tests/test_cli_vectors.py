@@ -208,3 +208,16 @@ def test_json_keeps_a_list_input_a_list_in_both_paths():
 def test_huge_ranges_are_refused_before_they_are_made(argv, flag):
     out = run(*argv)
     assert out.returncode == 2 and flag in out.stderr and "tactile sweep" in out.stderr
+
+
+def test_predict_surface_suggests_its_own_keywords():
+    with pytest.raises(tf.InputError, match="not a parameter of predict_surface; 'detrnd': "
+                                            "did you mean 'detrend'"):
+        tf.predict_surface(sandpaper="P400", detrnd="slope")
+
+
+@pytest.mark.parametrize("text", ["nan", "1N,nan", "1N,-inf", "inf"])
+def test_a_bare_nan_or_inf_is_not_given_a_unit_in_the_example(text):
+    out = run("predict", "--texture", "R5-L20", "--load", text)
+    assert out.returncode == 2 and "is not a finite quantity" in out.stderr
+    assert "nanN" not in out.stderr and "nan N" not in out.stderr and "infN" not in out.stderr

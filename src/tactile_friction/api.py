@@ -282,15 +282,16 @@ _ALIASES = {"load": "normal_load", "force": "normal_load", "F": "normal_load",
             "poisson_ratio": "countersurface_poisson_ratio", "law": "shear_law"}
 
 
-def _check_keywords(extra: dict, shear_law) -> None:
-    """Refuse keywords that are not a parameter of ``predict`` nor of the named shear law,
-    suggesting the nearest name (``load`` -> ``normal_load``)."""
+def _check_keywords(extra: dict, shear_law, function=None) -> None:
+    """Refuse keywords that are not a parameter of ``function`` (:func:`predict` by default)
+    nor of the named shear law, suggesting the nearest name (``load`` -> ``normal_load``)."""
     import difflib
     import inspect
 
     from .friction import SHEAR_LAWS
 
-    own = [p for p in inspect.signature(predict).parameters if p != "shear_parameters"]
+    function = predict if function is None else function
+    own = [p for p in inspect.signature(function).parameters if p != "shear_parameters"]
     law_cls = SHEAR_LAWS.get(shear_law) if isinstance(shear_law, str) else None
     law_params = [p.name for p in law_cls.PARAMETERS] if law_cls is not None else []
     every_law = sorted({p.name for cls in SHEAR_LAWS.values() for p in cls.PARAMETERS})
@@ -321,7 +322,7 @@ def _check_keywords(extra: dict, shear_law) -> None:
     where = f"of shear_law {shear_law!r} ({', '.join(law_params)}) or " if law_cls else ""
     raise InputError(f"unexpected keyword argument{'s' if len(unknown) > 1 else ''} "
                      f"{', '.join(map(repr, sorted(unknown)))}: not a parameter {where}of "
-                     f"predict; " + "; ".join(hints))
+                     f"{function.__name__}; " + "; ".join(hints))
 
 
 def _finish(result, st: _Settled):
@@ -428,6 +429,8 @@ def predict_surface(topography=None, normal_load=1.0, *, sandpaper: str | None =
         surface = read_topography(topography, unit=unit, physical_sizes=physical_sizes,
                                   detrend=detrend)
     f = as_si(normal_load, "normal_load", "N")
+    if shear_parameters:
+        _check_keywords(shear_parameters, shear_law, predict_surface)
     st = _settle(skin, hydration, countersurface, countersurface_young_modulus,
                  countersurface_poisson_ratio, default_material, work_of_adhesion,
                  loss_fraction, finger, shear_strength, shear_law, calibration,

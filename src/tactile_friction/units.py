@@ -702,6 +702,9 @@ def _read(text: str, unit: str) -> float:
     if not rest:
         if dimensionless:
             return value
+        if value != value or value in (float("inf"), float("-inf")):
+            raise _Refusal(f"is not a finite quantity: give a number with its unit, e.g. "
+                           f"'{ex}'", "no unit")
         raise _Refusal(f"has no unit: give a quantity such as '{s} {_example_unit(unit)}' "
                        f"(expected a {_dimension_name(unit)})", "no unit")
     if len(rest) > _MAX_UNIT:
@@ -1008,6 +1011,10 @@ def _limits_check(values: np.ndarray, where, name: str, unit: str, limits: dict)
         _VALIDATED.reset(token)
 
 
+#: A bare NaN or infinity (no unit to add in an example).
+_NON_FINITE = re.compile(r"[+\-\u2212]?(nan|inf|infinity)", re.IGNORECASE)
+
+
 def _list_example(parts: list[str], unit: str) -> str:
     """The list with the unit of its first element that has one added to every element
     without one (``5,5um`` -> ``5um,5um``); a generic example when none has a unit."""
@@ -1070,7 +1077,11 @@ def parse_list(text: str, name: str, unit: str, *, minimum: float | None = 0.0,
             values[i] = _read(part, unit)
         except _Refusal as exc:
             problem = str(exc)
-            if exc.kind == "no unit":
+            if exc.kind == "no unit" and _NON_FINITE.fullmatch(part):
+                finite = [p for p in parts if p and not _NON_FINITE.fullmatch(p)]
+                problem = (f"is not a finite quantity: give a number with its unit, e.g. "
+                           f"'{_list_example(finite or ['1'], unit)}'")
+            elif exc.kind == "no unit":
                 problem = (f"has no unit: in a list every element carries its unit, "
                            f"e.g. '{_list_example(parts, unit)}'")
                 if len(parts) == 2 and _WHOLE.fullmatch(parts[0]) and parts[1][:1].isdigit():
