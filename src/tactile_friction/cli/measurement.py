@@ -615,7 +615,7 @@ def add_parsers(sub) -> None:
     si.add_argument("--friction", default="0.4", metavar="NUMBER",
                     help="kinetic coefficient of friction, a plain number (default: "
                          "%(default)s)")
-    si.add_argument("--load", default="1N", metavar="FORCE",
+    si.add_argument("--load", "--normal-load", dest="load", default="1N", metavar="FORCE",
                     help="normal load, e.g. 0.5N (default: %(default)s)")
     si.add_argument("--stick-slip", default="", metavar="INDICES",
                     help="strokes with stick-slip, counted from 0, e.g. 2,5 (default: none)")
