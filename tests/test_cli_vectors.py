@@ -118,7 +118,11 @@ def test_probe_radius_list_is_one_fit_per_radius():
     out = run("probe", "--probe-radius", "5mm", "--load-range", "0.01N:2N",
               "--shear-strength", "5kPa:25kPa:3")
     assert out.returncode == 0, out.stderr
-    assert out.stdout.count("\n") >= 5 and " tau " in out.stdout.splitlines()[1] + " "
+    lines = out.stdout.splitlines()
+    assert lines[1].split()[0] == "tau"
+    assert [ln.split()[0] + ln.split()[1] for ln in lines[2:5]] == ["5kPa", "15kPa", "25kPa"]
+    k = [float(ln.split()[2]) for ln in lines[2:5]]
+    assert k[0] < k[1] < k[2]           # the adhesion term scales with tau (Eq 2.3)
 
 
 def test_probe_load_range_is_linear_unless_log():
@@ -171,10 +175,15 @@ def test_lists_of_equal_values_print_a_table(argv):
     """A list whose values (or whose derived inputs) are all equal is still a list of rows."""
     out = run("predict", "--texture", "R5-L20", *argv)
     assert out.returncode == 0, out.stderr
-    header = next(ln for ln in out.stdout.splitlines() if " mu " in f" {ln} ")
-    rows = out.stdout.splitlines()
-    start = rows.index(header)
-    assert len([r for r in rows[start + 1:start + 3] if r.strip()]) == 2
+    lines = out.stdout.splitlines()
+    start = next(i for i, ln in enumerate(lines) if ln.split()[-1:] == ["valid"])
+    rows = lines[start + 1:start + 3]
+    assert [r.split()[-1] in ("yes", "NO") for r in rows] == [True, True], lines
+    # mu is the cell before the adhesion share (cells with units hold a space)
+    mus = [float(r.split()[next(i for i, c in enumerate(r.split()) if c.endswith("%")) - 1])
+           for r in rows]
+    assert all(0.1 < m < 5 for m in mus)
+    assert not lines[start + 3].split()[-1:] == ["yes"]       # two rows, not three
 
 
 def test_constant_law_with_a_list_of_shear_strengths():
@@ -221,3 +230,39 @@ def test_a_bare_nan_or_inf_is_not_given_a_unit_in_the_example(text):
     out = run("predict", "--texture", "R5-L20", "--load", text)
     assert out.returncode == 2 and "is not a finite quantity" in out.stderr
     assert "nanN" not in out.stderr and "nan N" not in out.stderr and "infN" not in out.stderr
+
+
+def test_a_list_of_countersurfaces_broadcasts_in_one_chain_call():
+    """Young's moduli and Poisson ratios as arrays go through the chain at once (Eq 2.7 element
+    by element), the same numbers as one call per countersurface; a mismatch names both."""
+    e, nu = np.array([5e6, 50e6, 1e9]), np.array([0.45, 0.4, 0.3])
+    r = tf.predict(texture="R5-L20", countersurface_young_modulus=["5 MPa", "50MPa", "1 GPa"],
+                   countersurface_poisson_ratio=nu)
+    singles = [tf.predict(texture="R5-L20", countersurface_young_modulus=ei,
+                          countersurface_poisson_ratio=ni).friction_coefficient
+               for ei, ni in zip(e, nu, strict=True)]
+    assert r.friction_coefficient == pytest.approx(singles, rel=1e-12)
+    assert r.inputs["countersurface_young_modulus"] == pytest.approx(e)
+    assert all(any("countersurface other than" in w for w in ws) for ws in r.warnings)
+    with pytest.raises(tf.InputError, match="countersurface_young_modulus .2,., "
+                                            "countersurface_poisson_ratio .3,."):
+        tf.predict(texture="R5-L20", countersurface_young_modulus=[1e6, 2e6],
+                   countersurface_poisson_ratio=[0.4, 0.3, 0.2])
+    with pytest.raises(tf.InputError, match="countersurface_young_modulus = -2e.06 Pa is out of "
+                                            "range: expected > 0"):
+        tf.predict(texture="R5-L20", countersurface_young_modulus=[1e6, -2e6],
+                   countersurface_poisson_ratio=0.4)
+
+
+def test_a_prediction_on_a_calibration_point_says_it_is_fitted():
+    """The default calibration was fitted on the five dry textures of Ch 4.2 at 1 N: predict
+    says so on those textures (mu there is fitted, not held out), and not elsewhere."""
+    d = _json("predict", "--texture", "R5-L20")
+    assert d["inputs"]["calibration_points"] == ["R5-L20 normal 1 N"]
+    assert d["friction_coefficient"] == pytest.approx(0.48, abs=0.005)   # Ch 4.2's 0.48
+    assert _json("predict", "--texture", "TPU1")["inputs"]["calibration_points"] == []
+    given = _json("predict", "--texture", "R5-L20", "--shear-strength", "2MPa")
+    assert "calibration_points" not in given["inputs"]
+    out = run("predict", "--texture", "R2-L20", "--load", "1N,2N")
+    assert "fitted, not held out: the calibration was fitted on R2-L20 normal 1 N" in out.stdout
+    assert "fitted, not held out" not in run("predict", "--texture", "R20-L200").stdout

@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 from .bodies.condition import skin_condition
-from .bodies.countersurface import Countersurface, resolve_countersurface
+from .bodies.countersurface import Countersurface, countersurface_moduli, resolve_countersurface
 from .bodies.finger import FINGER_PRESETS, Fingerpad
 from .bodies.finger_file import resolve_finger
 from .bodies.texture import texture_preset
@@ -143,7 +143,9 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
     f = as_si(normal_load, "normal_load", "N")
     _check_shapes(tip_radius=r, spacing=lam, normal_load=f, work_of_adhesion=work_of_adhesion,
                   shear_strength=shear_strength, loss_fraction=loss_fraction,
-                  hydration=hydration)
+                  hydration=hydration,
+                  countersurface_young_modulus=countersurface_young_modulus,
+                  countersurface_poisson_ratio=countersurface_poisson_ratio)
     st = _settle(skin, hydration, countersurface, countersurface_young_modulus,
                  countersurface_poisson_ratio, None if tex is None else tex.material,
                  work_of_adhesion, loss_fraction, finger, shear_strength, shear_law,
@@ -160,6 +162,10 @@ def predict(tip_radius=None, spacing=None, normal_load=1.0, *, texture: str | No
                                countersurface_modulus=st.countersurface_modulus,
                                shear_strength_at=shear_strength_at, **heights)
     result.inputs["texture"] = texture
+    cal = st.settled.calibration           # set when the calibrated law applies
+    if cal is not None:
+        # where the calibration was fitted, mu there is a fitted value, not a prediction
+        result.inputs["calibration_points"] = cal.points_of(texture)
     return _finish(result, st)
 
 
@@ -172,9 +178,14 @@ class _Settled:
     countersurface: Countersurface
     finger: Fingerpad
     hydration: object          # the reading given, or None
+    moduli: tuple | None = None    # (E [Pa], nu) arrays of custom countersurfaces, or None
 
     @property
     def countersurface_modulus(self):
+        """Reduced modulus of the countersurface(s), Eq 2.7 [Pa]; None when rigid."""
+        if self.moduli is not None:
+            e, nu = self.moduli
+            return e / (1.0 - nu**2)
         e = self.countersurface.reduced_modulus
         return None if math.isinf(e) else e
 
@@ -238,8 +249,17 @@ def _settle_now(skin, hydration, countersurface, countersurface_young_modulus,
     """What :func:`_settle` computes."""
     cond = skin_condition(skin)
     h = None if hydration is None else as_si(hydration, "hydration", "AU", min_inclusive=True)
-    cs = resolve_countersurface(countersurface, countersurface_young_modulus,
-                                countersurface_poisson_ratio, default=default_material)
+    moduli = None
+    if (np.ndim(countersurface_young_modulus) or np.ndim(countersurface_poisson_ratio)) and \
+            countersurface is None and countersurface_young_modulus is not None and \
+            countersurface_poisson_ratio is not None:
+        # a list of custom countersurfaces: their moduli broadcast through the chain (Eq 2.7)
+        moduli = countersurface_moduli(countersurface_young_modulus,
+                                       countersurface_poisson_ratio)
+        cs = Countersurface(float(moduli[0].flat[0]), float(moduli[1].flat[0]))
+    else:
+        cs = resolve_countersurface(countersurface, countersurface_young_modulus,
+                                    countersurface_poisson_ratio, default=default_material)
     w = None if work_of_adhesion is None else as_si(
         work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
     beta = None if loss_fraction is None else as_si(
@@ -267,7 +287,7 @@ def _settle_now(skin, hydration, countersurface, countersurface_young_modulus,
             make_shear_law(shear_law, **shear_parameters)
     settled = resolve_model_inputs(tau, law, calibration=calibration, loss_fraction=beta,
                                    work_of_adhesion=w, skin=cond.name, hydration=h)
-    return _Settled(settled, cond, cs, fp, h)
+    return _Settled(settled, cond, cs, fp, h, moduli)
 
 
 #: Names users reach for, and the keyword :func:`predict` calls them.
@@ -331,7 +351,10 @@ def _finish(result, st: _Settled):
     result.inputs.update({"skin": cond.name,
                           "hydration": cond.hydration if st.hydration is None else st.hydration,
                           "countersurface": cs.name})
-    if not math.isinf(cs.reduced_modulus):
+    if st.moduli is not None:
+        result.inputs.update({"countersurface_young_modulus": st.moduli[0],
+                              "countersurface_poisson_ratio": st.moduli[1]})
+    elif not math.isinf(cs.reduced_modulus):
         result.inputs.update({"countersurface_young_modulus": cs.young_modulus,
                               "countersurface_poisson_ratio": cs.poisson_ratio})
     if cal is not None:

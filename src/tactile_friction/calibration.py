@@ -470,6 +470,20 @@ class ModelCalibration:
     points: int = 0
     finger: str = "thesis-index"              # the finger of the calibration data
     countersurface: str = "stainless steel"   # the material of the calibration data
+    fitted_on: tuple = ()                     # the labels of its points ("R5-L20 normal 1 N")
+
+    def points_of(self, texture: str | None) -> list[str]:
+        """The calibration's points on ``texture`` (a preset name): where ``predict`` gives a
+        fitted value, not a held-out prediction.
+
+        Parameters
+        ----------
+        texture : str or None
+            A texture preset name.
+        """
+        if not texture:
+            return []
+        return [label for label in self.fitted_on if label.split(" ", 1)[0] == texture]
 
     def as_json(self) -> dict:
         """The calibration as written to a calibration file (SI)."""
@@ -478,7 +492,8 @@ class ModelCalibration:
                 "work_of_adhesion": dict(self.work_of_adhesion),
                 "loo_mean_abs_relative_error": self.loo_mean_abs_relative_error,
                 "points": self.points, "finger": self.finger,
-                "countersurface": self.countersurface, "provenance": self.provenance}
+                "countersurface": self.countersurface, "fitted_on": list(self.fitted_on),
+                "provenance": self.provenance}
 
 
 def calibration_from_fit(result: FitResult, law: str | None = None,
@@ -511,7 +526,7 @@ def calibration_from_fit(result: FitResult, law: str | None = None,
                   f"({fit.loo_mean_abs_relative_error:.1%}); see 'tactile fit'")
     return ModelCalibration(fit.shear_law(), float(beta), fit.loo_mean_abs_relative_error,
                             provenance, w, len(result.data), result.finger,
-                            _countersurface_of(result.data))
+                            _countersurface_of(result.data), tuple(result.data.labels))
 
 
 def _countersurface_of(data: FitData) -> str:
@@ -568,7 +583,8 @@ def _calibration_from_json(doc: dict, where: str) -> ModelCalibration:
     return ModelCalibration(law, beta, float(doc.get("loo_mean_abs_relative_error", "nan")),
                             str(doc.get("provenance", "")), w, int(doc.get("points", 0)),
                             str(doc.get("finger", "thesis-index")),
-                            str(doc.get("countersurface", "stainless steel")))
+                            str(doc.get("countersurface", "stainless steel")),
+                            tuple(str(x) for x in doc.get("fitted_on", ())))
 
 
 @lru_cache(maxsize=16)

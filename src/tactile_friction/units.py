@@ -1098,7 +1098,8 @@ def parse_list(text: str, name: str, unit: str, *, minimum: float | None = 0.0,
 def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
                 log: bool | None = False, min_inclusive: bool = False,
                 minimum: float | None = 0.0, maximum: float | None = None,
-                max_inclusive: bool = True) -> np.ndarray:
+                max_inclusive: bool = True, max_count: int | None = None,
+                max_count_hint: str = "") -> np.ndarray:
     """Parse ``START:STOP[:COUNT[:lin|log]]`` (each with its unit) into an array of SI values.
 
     START and STOP are each one value of the strict grammar (module docstring), STOP > START;
@@ -1126,6 +1127,9 @@ def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
         needs START > 0 whatever the limits.
     minimum, maximum, max_inclusive
         Valid range of START and STOP, as for :func:`as_si` (default: positive).
+    max_count, max_count_hint : int or None, str
+        The largest COUNT this caller takes (below the grammar's 10^8), checked before the
+        values are made, and words added to its message (where to go instead).
     """
     example = f"'{_range_example(unit)}'"
     if not isinstance(text, str):
@@ -1152,6 +1156,9 @@ def parse_range(text: str, name: str, unit: str, *, default_count: int = 50,
             shown = parts[2] if len(parts[2]) <= 20 else f"{parts[2][:12]}... ({len(parts[2])} digits)"
             raise InputError(f"{name} = {_quote(text)}: COUNT = {shown} is out of range: "
                              f"expected an integer >= 2 and <= 10^8")
+        if max_count is not None and count > max_count:
+            raise InputError(f"{name} = {_quote(text)}: COUNT = {count} is out of range here: "
+                             f"expected an integer >= 2 and <= {max_count}{max_count_hint}")
     if len(parts) == 4:
         if parts[3] not in ("lin", "log"):
             raise InputError(f"{name} = {_quote(text)}: spacing {_quote(parts[3])} must be 'lin' "
@@ -1183,7 +1190,8 @@ def _range_example(unit: str) -> str:
 def parse_values(text: str, name: str, unit: str, *, default_count: int = 50,
                  log: bool | None = False, minimum: float | None = 0.0,
                  maximum: float | None = None, min_inclusive: bool = False,
-                 max_inclusive: bool = True, allow_nan: bool = False) -> np.ndarray | float:
+                 max_inclusive: bool = True, allow_nan: bool = False,
+                 max_count: int | None = None, max_count_hint: str = "") -> np.ndarray | float:
     """One value, a list or a range, as the text says: a range (:func:`parse_range`) when it
     holds ``:``, a list (:func:`parse_list`) when it holds ``,``, else one value
     (:func:`as_si`).
@@ -1202,6 +1210,8 @@ def parse_values(text: str, name: str, unit: str, *, default_count: int = 50,
     minimum, maximum, min_inclusive, max_inclusive, allow_nan
         Valid range of every value, as for :func:`as_si` (``allow_nan`` does not apply to a
         range).
+    max_count, max_count_hint
+        The largest COUNT of a range, as for :func:`parse_range`.
 
     Returns
     -------
@@ -1214,7 +1224,8 @@ def parse_values(text: str, name: str, unit: str, *, default_count: int = 50,
     if ":" in text:
         return parse_range(text, name, unit, default_count=default_count, log=log,
                            min_inclusive=min_inclusive, minimum=minimum, maximum=maximum,
-                           max_inclusive=max_inclusive)
+                           max_inclusive=max_inclusive, max_count=max_count,
+                           max_count_hint=max_count_hint)
     limits = dict(minimum=minimum, maximum=maximum, min_inclusive=min_inclusive,
                   max_inclusive=max_inclusive, allow_nan=allow_nan)
     if "," in text:

@@ -22,7 +22,8 @@ import numpy as np
 from ..data import read_table
 from ..units import InputError, as_si, format_range, lookup, ureg
 
-__all__ = ["COUNTERSURFACE_PRESETS", "Countersurface", "countersurface_preset",
+__all__ = ["COUNTERSURFACE_PRESETS", "Countersurface", "countersurface_moduli",
+           "countersurface_preset",
            "resolve_countersurface"]
 
 #: Valid range of the Poisson ratio [-] (0 to 0.5; auxetic materials are not covered).
@@ -78,6 +79,35 @@ def _poisson_ratio(value) -> float:
         raise InputError(f"poisson_ratio = {value!r} is not a single value: expected one number "
                          f"{format_range(POISSON_MIN, POISSON_MAX, '', True)}")
     return float(nu)
+
+
+def countersurface_moduli(young_modulus, poisson_ratio) -> tuple[np.ndarray, np.ndarray]:
+    """Arrays of custom countersurfaces (a list or a range of moduli or Poisson ratios), each
+    element checked as :class:`Countersurface` checks one value; the reduced modulus of Eq 2.7
+    is ``E / (1 - nu^2)`` element by element.
+
+    Parameters
+    ----------
+    young_modulus : array_like
+        Young's modulus E [Pa] of each countersurface, > 0 and finite (a rigid one is a single
+        ``inf``, :class:`Countersurface`).
+    poisson_ratio : array_like
+        Poisson's ratio nu [-] of each, in [0, 0.5].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (E, nu), broadcast together.
+    """
+    e = np.asarray(as_si(young_modulus, "countersurface_young_modulus", "Pa"), dtype=float)
+    nu = np.asarray(as_si(poisson_ratio, "countersurface_poisson_ratio", "", minimum=POISSON_MIN,
+                          maximum=POISSON_MAX, min_inclusive=True), dtype=float)
+    try:
+        return tuple(np.broadcast_arrays(e, nu))
+    except ValueError:
+        raise InputError(f"countersurface_young_modulus {e.shape} and countersurface_poisson_ratio "
+                         f"{nu.shape} do not broadcast together: give arrays of one length (or "
+                         "one value)") from None
 
 
 @dataclass(frozen=True)

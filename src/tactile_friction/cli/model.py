@@ -28,38 +28,30 @@ _PREDICT_ROWS = ("friction_force", "apparent_contact_area", "ridge_contact_area"
                  "asperities_in_contact", "adhesion_force", "apparent_load", "shear_strength")
 
 
-#: The quantity options of ``predict`` that take a list or a range: flag -> (keyword of
-#: :func:`tactile_friction.predict`, SI unit, limits).
+#: The quantity options of ``predict`` that take a list or a range: flag -> (argparse dest,
+#: keyword of :func:`tactile_friction.predict`, SI unit, limits).
 _PREDICT_VECTORS = {
-    "--tip-radius": ("tip_radius", "m", {}),
-    "--spacing": ("spacing", "m", {}),
-    "--load": ("normal_load", "N", {}),
-    "--work-of-adhesion": ("work_of_adhesion", "N/m", {"min_inclusive": True}),
-    "--shear-strength": ("shear_strength", "Pa", {"min_inclusive": True}),
-    "--loss-fraction": ("loss_fraction", "", {"minimum": 0.0, "maximum": 1.0,
-                                              "min_inclusive": True}),
-    "--hydration": ("hydration", "AU", {"min_inclusive": True}),
-    "--countersurface-young-modulus": ("countersurface_young_modulus", "Pa", {}),
-    "--countersurface-poisson": ("countersurface_poisson_ratio", "", {
+    "--tip-radius": ("tip_radius", "tip_radius", "m", {}),
+    "--spacing": ("spacing", "spacing", "m", {}),
+    "--load": ("load", "normal_load", "N", {}),
+    "--work-of-adhesion": ("work_of_adhesion", "work_of_adhesion", "N/m", {"min_inclusive": True}),
+    "--shear-strength": ("shear_strength", "shear_strength", "Pa", {"min_inclusive": True}),
+    "--loss-fraction": ("loss_fraction", "loss_fraction", "", {
+        "minimum": 0.0, "maximum": 1.0, "min_inclusive": True}),
+    "--hydration": ("hydration", "hydration", "AU", {"min_inclusive": True}),
+    "--countersurface-young-modulus": ("countersurface_young_modulus",
+                                       "countersurface_young_modulus", "Pa", {}),
+    "--countersurface-poisson": ("countersurface_poisson", "countersurface_poisson_ratio", "", {
         "minimum": 0.0, "maximum": 0.5, "min_inclusive": True}),
 }
-
-#: Keywords the chain takes as one value per call (a countersurface, a law's parameters): a
-#: list of them is evaluated one row at a time (:func:`_predict_rows`).
-_ONE_PER_CALL = ("countersurface_young_modulus", "countersurface_poisson_ratio")
-
-
-def _arg_text(args, flag: str):
-    return getattr(args, flag[2:].replace("-", "_").replace("countersurface_poisson_ratio",
-                                                            "countersurface_poisson"), None)
 
 
 def _vector_inputs(args) -> tuple[dict, dict]:
     """The quantity options of ``predict`` in SI (a float, or an array for a list or a range,
     conventions page) and the flags of those that are lists or ranges, with their lengths."""
     values, lengths = {}, {}
-    for flag, (key, unit, limits) in _PREDICT_VECTORS.items():
-        text = _arg_text(args, flag)
+    for flag, (dest, key, unit, limits) in _PREDICT_VECTORS.items():
+        text = getattr(args, dest)
         if text is None:
             continue
         v = _values(text, flag, unit, **limits)
@@ -76,15 +68,15 @@ MAX_ROWS = 100_000
 MAX_PROBE_ROWS = 1_000
 
 
+#: Where a grid too large for rows goes.
+_LARGER = "; for a larger grid use 'tactile sweep ... --output FILE.nc'"
+
+
 def _values(text: str, flag: str, unit: str, *, limit: int = MAX_ROWS, **limits):
-    """One value, a list or a range (:func:`quantity_or_range`); a range's COUNT above
-    ``limit`` is refused before its values are made."""
-    parts = text.split(":") if isinstance(text, str) else []
-    if len(parts) >= 3 and parts[2].strip().isdigit() and int(parts[2].strip()[:12]) > limit:
-        raise InputError(f"{flag} = {text!r}: COUNT {parts[2].strip()} is more than the "
-                         f"{limit} values printed as rows; for a larger grid use "
-                         f"'tactile sweep ... --output FILE.nc'")
-    return quantity_or_range(text, flag, unit, **limits)
+    """One value, a list or a range (:func:`quantity_or_range`), a range of at most ``limit``
+    values (refused before its values are made)."""
+    return quantity_or_range(text, flag, unit, max_count=limit, max_count_hint=_LARGER,
+                             **limits)
 
 
 def _check_lengths(lengths: dict, limit: int = MAX_ROWS) -> int:
@@ -92,8 +84,8 @@ def _check_lengths(lengths: dict, limit: int = MAX_ROWS) -> int:
     length or of length 1), else an error naming them; at most ``limit`` values."""
     for flag, n in lengths.items():
         if n > limit:
-            raise InputError(f"{flag} has {n} values: at most {limit} are printed as rows; for "
-                             f"a larger grid use 'tactile sweep ... --output FILE.nc'")
+            raise InputError(f"{flag} has {n} values: at most {limit} are printed as "
+                             f"rows{_LARGER}")
     sizes = set(lengths.values())
     if len(sizes) > 1:
         listed = ", ".join(f"{k} has {n} value{'s' if n > 1 else ''}" for k, n in lengths.items())
@@ -135,14 +127,16 @@ def _predict_inputs(args, surface: bool = False) -> dict:
                 "countersurface_young_modulus", "countersurface_poisson_ratio"):
         kwargs.setdefault(key, None)
     kwargs["_rows"] = rows
+    kwargs["_one_per_call"] = tuple(law)       # a law's parameters: one value per chain call
     return kwargs
 
 
-def _predict_rows(predict, kwargs: dict, one_per_call: tuple) -> dict:
-    """``predict(**kwargs).to_dict()``, one call when the chain takes every list as an array,
-    else one call per row for the keywords in ``one_per_call`` that are lists (a
-    countersurface modulus, a law parameter), the rows' results joined into lists."""
+def _predict_rows(predict, kwargs: dict) -> dict:
+    """``predict(**kwargs).to_dict()``: one call when the chain takes every list as an array,
+    else one call per row when a keyword of ``kwargs["_one_per_call"]`` (a shear law's
+    parameter, a float of the law object) is a list, the rows' results joined into lists."""
     rows = kwargs.pop("_rows")
+    one_per_call = kwargs.pop("_one_per_call")
     if not any(np.ndim(kwargs.get(k)) for k in one_per_call):
         result = predict(**kwargs)
         return result.to_dict() | {"_units": result.units()}
@@ -204,6 +198,7 @@ def run_predict(args) -> int:
         from .surface import print_surface_prediction, summit_payload, summits_from_args
 
         kwargs = _predict_inputs(args, surface=True)
+        kwargs.pop("_one_per_call")
         if kwargs.pop("_rows"):
             raise InputError("lists and ranges are for regular textures; with --topography or "
                              "--sandpaper give one value per option")
@@ -237,8 +232,7 @@ def run_predict(args) -> int:
     if rows and args.samples:
         raise InputError("--samples (a population band) takes one value per option: give "
                          "the lists or ranges to 'tactile variability' one value at a time")
-    laws = tuple(k for k in law_parameters(args))
-    d = _predict_rows(predict, kwargs, _ONE_PER_CALL + laws)
+    d = _predict_rows(predict, kwargs)
     units = d.pop("_units")
     if args.samples:
         d["friction_coefficient_band"] = _population_band(d, args)
@@ -258,8 +252,7 @@ def run_predict(args) -> int:
     rows += [(key.replace("_", " "), format_quantity(d[key], units.get(key, "")))
              for key in _PREDICT_ROWS]
     print(table(rows, _predict_title(d["inputs"])))
-    if "calibration" in d["inputs"]:
-        print(f"  shear strength from the calibration: {d['inputs']['calibration']}")
+    _print_calibration(d["inputs"])
     if "friction_coefficient_band" in d:
         b = d["friction_coefficient_band"]
         print(f"  population band ({b['samples']} draws, seed {b['seed']}): median "
@@ -268,6 +261,19 @@ def run_predict(args) -> int:
     for w in d["warnings"]:
         print(f"  - {w}")
     return 0
+
+
+def _print_calibration(inp: dict) -> None:
+    """Where the shear strength comes from, and whether the calibration was fitted on this
+    texture (then mu at that point is fitted, not predicted)."""
+    if "calibration" not in inp:
+        return
+    print(f"  shear strength from the calibration: {inp['calibration']}")
+    points = inp.get("calibration_points") or []
+    if points:
+        print(f"  fitted, not held out: the calibration was fitted on {', '.join(points)}; at "
+              f"that point mu reproduces the fit ('tactile validate' reports its leave-one-out "
+              f"prediction)")
 
 
 #: The inputs of a prediction as printed in its title and in the columns of a table of rows:
@@ -332,16 +338,21 @@ def _print_predict_rows(d: dict, units: dict, rows: int) -> None:
              ("valid", ["yes" if v else "NO" for v in d["valid"]])]
     print(_predict_title(inp, varied))
     print(columns(cols))
-    if "calibration" in inp:
-        print(f"  shear strength from the calibration: {inp['calibration']}")
+    _print_calibration(inp)
+    _print_row_notes(d["warnings"])
+
+
+def _print_row_notes(warnings_per_row, where: str = "") -> None:
+    """Each warning of a table of rows once, with the rows it applies to (``where``: more
+    words before them)."""
     notes: dict[str, list[int]] = {}
-    for i, ws in enumerate(d["warnings"]):
+    for i, ws in enumerate(warnings_per_row):
         for w in ws:
             notes.setdefault(w, []).append(i + 1)
-    for w, where in notes.items():
-        at = "every row" if len(where) == rows else \
-            "row" + ("s " if len(where) > 1 else " ") + ", ".join(map(str, where))
-        print(f"  - {w} ({at})")
+    for w, rows in notes.items():
+        at = "every row" if len(rows) == len(warnings_per_row) else \
+            "row" + ("s " if len(rows) > 1 else " ") + ", ".join(map(str, rows))
+        print(f"  - {w} ({where}{at})")
 
 
 def _layer(text: str, flag: str, with_thickness: bool) -> tuple:
@@ -648,14 +659,8 @@ def _print_probe_rows(results: list, loads, cond, args) -> None:
               [number(r.friction_coefficient[-1], ".3f") for r, _ in results]),
              ("valid", ["yes" if np.all(r.valid) else "NO" for r, _ in results])]
     print(columns(cols))
-    notes: dict[str, list[int]] = {}
-    for i, (r, _) in enumerate(results):
-        for w in sorted({w for ws in r.warnings for w in ws}):
-            notes.setdefault(w, []).append(i + 1)
-    for w, where in notes.items():
-        at = "every row" if len(where) == len(results) else \
-            "row" + ("s " if len(where) > 1 else " ") + ", ".join(map(str, where))
-        print(f"  - {w} (at some loads; {at})")
+    _print_row_notes([sorted({w for ws in r.warnings for w in ws}) for r, _ in results],
+                     "at some loads; ")
 
 
 def _presets_payload() -> dict:
