@@ -345,6 +345,10 @@
         ? ` (μ_adh coefficient ${fmt(i.adhesion_coefficient, 4)})` : ""}`],
       ["finger", i.finger ?? "–"],
     ];
+    if (i.calibration_points && i.calibration_points.length) {
+      // mu on a point of the calibration is fitted, not predicted (tactile predict says so too)
+      rows.push(["fitted, not held out", `the calibration was fitted on ${i.calibration_points.join(", ")}`]);
+    }
     const body = $("predict-numbers").tBodies[0];
     body.replaceChildren(...rows.map(([k, v]) => (v === undefined
       ? el("tr", { class: "group" }, el("td", { colspan: "2" }, k))
