@@ -95,7 +95,7 @@ def numeric_fields(res) -> dict:
     """Every result field but ``inputs``, as float lists (flags as int lists)."""
     out = {}
     for f in dataclasses.fields(res):
-        if f.name == "inputs":
+        if f.name == "inputs" or f.name.startswith("_"):   # private: the derivation sources
             continue
         v = np.asarray(getattr(res, f.name))
         out[f.name] = ([int(x) for x in v.ravel()] if f.name == "validity_flags"
@@ -1373,7 +1373,9 @@ def _count_calls(monkeypatch, levels):
     ("probe-fitted", PROBE_LEVELS)], ids=["finger", "ball", "probe"])
 def test_each_chain_calls_its_level_functions(monkeypatch, case, levels):
     calls = _count_calls(monkeypatch, levels)
-    CASES[case]()
+    res = CASES[case]()
+    for name in res.units():        # fields derived on first read compute then (RULES)
+        getattr(res, name)
     missing = [name for _, name in levels if not calls.get(name)]
     assert not missing, f"{case} does not call {missing}"
     assert calls["evaluate_limits"] == 1          # the validity flags in one call

@@ -25,7 +25,7 @@ def _points(n, seed=3):
 
 
 def _fields(res):
-    return {k: np.asarray(v) for k, v in vars(res).items() if k not in ("inputs",)}
+    return {k: np.asarray(getattr(res, k)) for k in res.units()}   # every numeric field
 
 
 # -- each input validated once ----------------------------------------------------------------

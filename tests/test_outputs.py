@@ -165,7 +165,11 @@ def test_non_finite_results_print_and_serialise(capsys):
         raise ValueError(f"non-standard JSON constant {name}")
 
     d = json.loads(out, parse_constant=refuse)
-    assert d["valid"] is False and d["friction_coefficient"] is None
+    # F_mu = mu F overflows at 1e308 N: a non-finite field is null; mu (finite, 1e45) is
+    # flagged beyond any measured friction
+    assert d["valid"] is False and d["friction_force"] is None
+    assert any("not finite" in w for w in d["warnings"])
+    assert any("friction coefficient above 5" in w for w in d["warnings"]), d["warnings"]
 
 
 def test_sweep_over_the_shear_strength(capsys):

@@ -200,7 +200,8 @@ CHAIN_IDS = [f"{c[0].__name__.strip('_')}-{c[1]}" for c in CHAINS]
 
 
 def _fields(res):
-    return {f.name: getattr(res, f.name) for f in dataclasses.fields(res) if f.name != "inputs"}
+    return {f.name: getattr(res, f.name) for f in dataclasses.fields(res)
+            if f.name != "inputs" and not f.name.startswith("_")}
 
 
 NON_FINITE = [np.nan, np.inf, -np.inf]

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+from typing import ClassVar
 
 import numpy as np
 
 from .validity import RESULT_FIELDS, describe, evaluate_results, is_valid
 
-__all__ = ["ResultMixin", "quantity_field"]
+__all__ = ["ResultMixin", "derived_field", "quantity_field", "resolve_derived"]
 
 
 _NO_DEFAULT = object()
@@ -30,6 +31,75 @@ def quantity_field(unit: str, doc: str = "", default=_NO_DEFAULT):
     if default is _NO_DEFAULT:
         return dataclasses.field(metadata={"unit": unit, "doc": doc})
     return dataclasses.field(default=default, metadata={"unit": unit, "doc": doc})
+
+
+def derived_field(unit: str, doc: str = ""):
+    """A dataclass field computed from the others on first access (and then kept).
+
+    A large chain result stores the fields that need its levels (a power, a square root) and
+    derives those that are one or two operations on them (a ratio, a product), when they are
+    read: a result over 10^6 points then writes half the arrays to memory, and a caller that
+    reads a few fields (``sweep``) pays for those only. The field is listed by
+    ``dataclasses.fields`` with its unit, read like any other (``to_dict``, ``getattr``), and
+    not an ``__init__`` argument; the class states how it is computed in ``DERIVED``
+    (see :func:`resolve_derived`).
+
+    Parameters
+    ----------
+    unit : str
+        Unit of the field's values.
+    doc : str
+        Short description, e.g. the equation the field comes from.
+    """
+    return dataclasses.field(init=False, compare=False,
+                             metadata={"unit": unit, "doc": doc, "derived": True})
+
+
+def resolve_derived(name: str, values, rules: dict):
+    """Value ``name`` from ``values``, computing it (and what it needs) by ``rules`` if absent.
+
+    The one place derived quantities are computed, for a chain's blocks (the validity checks)
+    and for a result's fields read later: the same operations in the same order, so the same
+    bits.
+
+    Parameters
+    ----------
+    name : str
+        The quantity.
+    values : MutableMapping
+        Known values; what is computed is added to it.
+    rules : dict
+        name -> (names of its arguments, function of them).
+    """
+    try:
+        return values[name]
+    except KeyError:
+        pass
+    arguments, function = rules[name]
+    value = function(*(resolve_derived(a, values, rules) for a in arguments))
+    values[name] = value
+    return value
+
+
+class _Known:
+    """The values a result's derived fields are computed from: the instance's own attributes
+    (stored fields, derived fields already read), then its ``_sources`` (the checked chain
+    inputs and the quantities the chain computed on the way). What is computed on the way is
+    added to ``_sources`` (in the shape it has); the field read is kept on the instance, in
+    the result's shape, by ``ResultMixin.__getattr__``."""
+
+    __slots__ = ("own", "sources")
+
+    def __init__(self, own: dict, sources: dict):
+        self.own, self.sources = own, sources
+
+    def __getitem__(self, name):
+        if name in self.own:
+            return self.own[name]
+        return self.sources[name]
+
+    def __setitem__(self, name, value):
+        self.sources[name] = value
 
 
 def _jsonable(value):
@@ -65,10 +135,29 @@ class ResultMixin:
 
     validity_flags: np.ndarray
     inputs: dict
+    #: How each :func:`derived_field` is computed: name -> (names of its arguments, function)
+    #: (:func:`resolve_derived`); the arguments are fields or keys of ``_sources``.
+    DERIVED: ClassVar[dict] = {}
+
+    def __getattr__(self, name):
+        # only reached for an attribute that is not set: a derived field not yet read
+        rules = type(self).DERIVED
+        if name not in rules:
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        own = self.__dict__           # written directly: the dataclass may be frozen
+        sources = own.get("_sources")
+        if sources is None:
+            sources = own["_sources"] = {}
+        value = resolve_derived(name, _Known(own, sources), rules)
+        shape = np.shape(own.get("validity_flags"))
+        if np.shape(value) != shape:
+            value = np.broadcast_to(value, shape)
+        own[name] = value
+        return value
 
     def __post_init__(self):
         flags = getattr(self, "validity_flags", None)
-        if flags is None:
+        if flags is None or getattr(self, "_results_checked", False):
             return
         fields = {name: getattr(self, name) for name in _checked_fields(type(self))}
         checked = evaluate_results(flags, **fields)
@@ -98,7 +187,7 @@ class ResultMixin:
         """Plain-Python dictionary of every field, ``valid`` and ``warnings`` (SI values)."""
         out = {}
         for f in dataclasses.fields(self):
-            if f.name in ("validity_flags", "inputs"):
+            if f.name in ("validity_flags", "inputs") or f.name.startswith("_"):
                 continue
             out[f.name] = _jsonable(getattr(self, f.name))
         v = self.valid

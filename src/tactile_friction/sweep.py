@@ -52,8 +52,7 @@ __all__ = ["AXIS_LABELS", "ENCODINGS", "SWEEPABLE", "available_workers", "plot_s
 #: inputs that can be swept, with their units ("skin" is categorical)
 SWEEPABLE = {"tip_radius": "m", "spacing": "m", "normal_load": "N", "work_of_adhesion": "N/m",
              "shear_strength": "Pa", "loss_fraction": "1", "skin": "", "hydration": "AU"}
-_FIELDS = [f.name for f in dataclasses.fields(FingerTextureResult)
-           if f.name not in ("validity_flags", "inputs")]
+_FIELDS = [k for k in FingerTextureResult.units() if k != "validity_flags"]
 _UNITS = FingerTextureResult.units()
 #: inputs a sweep over a rough surface (``surface``) can vary: the surface replaces the texture
 SURFACE_SWEEPABLE = {k: v for k, v in SWEEPABLE.items() if k not in ("tip_radius", "spacing")}
@@ -76,9 +75,8 @@ def available_workers() -> int:
 def _surface_fields():
     from .models.finger_on_surface import FingerSurfaceResult
 
-    fields = [f.name for f in dataclasses.fields(FingerSurfaceResult)
-              if f.name not in ("validity_flags", "inputs")]
-    return fields, FingerSurfaceResult.units()
+    units = FingerSurfaceResult.units()
+    return [k for k in units if k != "validity_flags"], units
 
 
 def _inputs(axes, fixed, index_arrays, defaults):

@@ -152,6 +152,12 @@ class validated:
 
     __slots__ = ("_token",)
 
+    @staticmethod
+    def active() -> bool:
+        """True inside the context: a function may then skip the checks of its arguments'
+        values too (not only of their ranges), e.g. the pull-off margin of Eq 2.25."""
+        return _VALIDATED.get()
+
     def __enter__(self):
         self._token = _VALIDATED.set(True)
         return self

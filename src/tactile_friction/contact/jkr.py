@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..units import InputError, check_array
+from ..units import InputError, check_array, validated
 from .hertz import hertz_contact_radius
 
 __all__ = [
@@ -70,6 +70,8 @@ def apparent_load(normal_load, adhesion_force):
     """
     f = np.asarray(normal_load, dtype=float)
     fa = check_array(adhesion_force, "adhesion_force", "N", min_inclusive=True)
+    if validated.active():      # checked by the caller: loads finite and above pull-off
+        return f + 2.0 * fa + 2.0 * np.sqrt(fa * np.maximum(f + fa, 0.0))
     if np.any(np.isinf(f)):
         raise InputError("normal_load = inf is out of range: expected a finite load >= "
                          "-adhesion_force N")
@@ -158,9 +160,10 @@ def jkr_indentation_from_contact_radius(radius, contact_radius, normal_load, app
     f = np.asarray(normal_load, dtype=float)
     with np.errstate(invalid="ignore", divide="ignore"):
         ratio = f / fapp
-    unloaded = fapp == 0
-    if unloaded.any():
-        ratio = np.where(unloaded, 1.0, ratio)
+    if np.ndim(fapp) == 0 or np.fmin.reduce(fapp, axis=None) == 0:   # one reduction
+        unloaded = fapp == 0
+        if unloaded.any():
+            ratio = np.where(unloaded, 1.0, ratio)
     return a**2 / (3.0 * r) * (1.0 + 2.0 * ratio)
 
 

@@ -59,7 +59,8 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass
+import operator
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -68,10 +69,10 @@ from ..bodies.finger_file import resolve_finger
 from ..contact.compliant import power_law_series_contact_radius, power_law_series_modulus
 from ..contact.jkr import apparent_load, jkr_indentation_from_contact_radius, pull_off_force
 from ..friction import ShearLaw, adhesion_friction_force, deformation_friction_force
-from ..results import ResultMixin, quantity_field
+from ..results import ResultMixin, derived_field, quantity_field, resolve_derived
 from ..skin.hydration import HYDRATION_DATA_RANGE, micro_modulus_factor
 from ..units import InputError, check_array, validated
-from ..validity import ChainInputs, broadcast_shape, evaluate_limits
+from ..validity import ChainInputs, broadcast_shape, evaluate_limits, evaluate_results
 
 __all__ = ["DEFAULT_LOSS_FRACTION", "DEFAULT_WORK_OF_ADHESION", "FingerTextureResult",
            "contact_ratio_closed_form", "finger_on_texture", "fingerpad_inputs",
@@ -152,34 +153,142 @@ def relative_indentation_closed_form(tip_radius, spacing, apparent_load_total,
             * (np.asarray(apparent_load_total) / np.asarray(apparent_contact_area)) ** (1 / k))
 
 
+def asperities_in_contact(ridge_contact_area, spacing):
+    r"""Number of asperities in contact on a square texture, :math:`N = A_1/\lambda^2`
+    (Eq 3.6, Paper C Eq 22) [-].
+
+    Parameters
+    ----------
+    ridge_contact_area : array_like
+        A1 [m^2], >= 0.
+    spacing : array_like
+        lambda [m], > 0.
+    """
+    a1 = check_array(ridge_contact_area, "ridge_contact_area", "m^2", min_inclusive=True)
+    lam = check_array(spacing, "spacing", "m")
+    return a1 / lam**2
+
+
+def _spots_area(asperities, contact_radius):
+    """A_real = N pi a_i^2: N circular contact spots (Paper C Sec 3.4) [m^2]."""
+    return asperities * np.pi * contact_radius**2
+
+
+def _pull_off(tip_radius, work_of_adhesion):
+    with validated():
+        return pull_off_force(tip_radius, work_of_adhesion)              # Eq 2.23
+
+
+def _asperities(ridge_contact_area, spacing):
+    with validated():
+        return asperities_in_contact(ridge_contact_area, spacing)         # Eq 3.6
+
+
+def _indentation(tip_radius, contact_radius, normal_load, apparent_load_total):
+    # Paper C Eq 13 per asperity: F_i / F_app,i = F / (N F_app,i), so the totals serve
+    with validated():
+        return jkr_indentation_from_contact_radius(tip_radius, contact_radius, normal_load,
+                                                   apparent_load_total)
+
+
+def _micro_coefficient(finger: Fingerpad, hydration):
+    """C_i of the stratum corneum at a Corneometer reading (``micro_modulus_factor``; the
+    finger's own C_i without one) [Pa m^-gamma]."""
+    if hydration is None:
+        return finger.micro_coefficient
+    return finger.micro_coefficient * micro_modulus_factor(hydration, finger.micro_exponent)
+
+
+def _asperity_modulus(contact_radius, finger: Fingerpad, hydration, countersurface_modulus):
+    """E* at a_i: C_i a_i^gamma, in series with the countersurface (Eq 2.7) [Pa]."""
+    with validated():
+        if hydration is None and countersurface_modulus is None:
+            return _micro_law(finger).modulus(contact_radius)
+        e_ser = np.inf if countersurface_modulus is None else countersurface_modulus
+        return power_law_series_modulus(contact_radius, _micro_coefficient(finger, hydration),
+                                        finger.micro_exponent, e_ser)
+
+
+def _adhesion_coefficient(shear_strength, real_contact_area, normal_load):
+    with validated():       # Eq 2.3 over the load: tau A_real / F
+        return adhesion_friction_force(shear_strength, real_contact_area) / normal_load
+
+
+def _deformation_coefficient(loss_fraction, relative_indentation, load_ratio):
+    with validated():       # Eq 2.4 over the applied load: 3/16 beta (a_i/R) F_def / F
+        return deformation_friction_force(loss_fraction, relative_indentation, load_ratio)
+
+
+#: How the quantities of :class:`FingerTextureResult` follow from the few the levels must
+#: compute (A1, a_i, N F_app,i, and tau for a law) and the checked inputs: name ->
+#: (arguments, function) (``results.resolve_derived``). The chain computes them by these
+#: rules too (in each block, for the friction coefficient and the validity checks), so a
+#: field read later has the bits the checks saw.
+RULES = {
+    "asperities_in_contact": (("ridge_contact_area", "spacing"), _asperities),  # Eq 3.6
+    "apparent_contact_area": (("ridge_contact_area", "ridge_area_ratio"),
+                              operator.truediv),                                # A0 = A1/(2 a1 eta)
+    "asperity_adhesion_force": (("tip_radius", "work_of_adhesion"), _pull_off),  # Eq 2.23
+    "adhesion_force": (("asperities_in_contact", "asperity_adhesion_force"), operator.mul),
+    "real_contact_area": (("asperities_in_contact", "asperity_contact_radius"), _spots_area),
+    "contact_ratio": (("real_contact_area", "apparent_contact_area"), operator.truediv),  # Eq 3.7
+    "relative_indentation": (("asperity_contact_radius", "tip_radius"),
+                             operator.truediv),                                 # Eq 3.8
+    "asperity_indentation": (("tip_radius", "asperity_contact_radius", "normal_load",
+                              "apparent_load"), _indentation),                  # Paper C Eq 13
+    "indentation_over_radius": (("asperity_indentation", "tip_radius"), operator.truediv),
+    "asperity_modulus": (("asperity_contact_radius", "finger", "hydration",
+                          "countersurface_modulus"), _asperity_modulus),
+    "adhesion_friction_coefficient": (("shear_strength", "real_contact_area", "normal_load"),
+                                      _adhesion_coefficient),                   # Eq 2.3
+    "deformation_load_ratio": (("apparent_load", "normal_load"), operator.truediv),
+    "deformation_friction_coefficient": (("loss_fraction", "relative_indentation",
+                                          "deformation_load_ratio"),
+                                         _deformation_coefficient),             # Eq 2.4
+    "friction_coefficient": (("adhesion_friction_coefficient",
+                              "deformation_friction_coefficient"), operator.add),  # Eq 2.1-2.2
+    "friction_force": (("friction_coefficient", "normal_load"), operator.mul),  # Eq 3.9
+}
+
+
 @dataclass(frozen=True)
 class FingerTextureResult(ResultMixin):
     """Result of :func:`finger_on_texture`; every field is an array broadcast over the inputs.
 
     Field units are in ``FingerTextureResult.units()``; names match the JSON keys of
-    ``tactile predict``.
+    ``tactile predict``. The friction coefficient and the quantities the levels must compute
+    (A1, a_i, the total apparent load, tau) are stored; the others follow from them and the
+    inputs in one step each (:data:`RULES`) and are computed when first read
+    (``results.derived_field``).
     """
 
-    friction_coefficient: np.ndarray = quantity_field("1", "mu = F_mu / F (Eq 2.1, 3.9)")
-    adhesion_friction_coefficient: np.ndarray = quantity_field("1", "tau A_real / F")
-    deformation_friction_coefficient: np.ndarray = quantity_field(
+    DERIVED = RULES
+
+    friction_coefficient: np.ndarray = quantity_field(
+        "1", "mu = F_mu / F (Eq 2.1, 3.9): adhesion + deformation term")
+    adhesion_friction_coefficient: np.ndarray = derived_field("1", "tau A_real / F")
+    deformation_friction_coefficient: np.ndarray = derived_field(
         "1", "3/16 beta (a_i/R) F_def / F")
-    friction_force: np.ndarray = quantity_field("N", "F_mu, Eq 3.9")
-    apparent_contact_area: np.ndarray = quantity_field("m^2", "A0, Eq 3.2")
+    friction_force: np.ndarray = derived_field("N", "F_mu = mu F, Eq 3.9")
+    apparent_contact_area: np.ndarray = derived_field("m^2", "A0, Eq 3.2")
     ridge_contact_area: np.ndarray = quantity_field("m^2", "A1, Eq 3.5")
-    real_contact_area: np.ndarray = quantity_field("m^2", "A_real = N pi a_i^2")
-    contact_ratio: np.ndarray = quantity_field("1", "A_real / A0, Eq 3.7")
-    relative_indentation: np.ndarray = quantity_field("1", "a_i / R, Eq 3.8")
+    real_contact_area: np.ndarray = derived_field("m^2", "A_real = N pi a_i^2")
+    contact_ratio: np.ndarray = derived_field("1", "A_real / A0, Eq 3.7")
+    relative_indentation: np.ndarray = derived_field("1", "a_i / R, Eq 3.8")
     asperity_contact_radius: np.ndarray = quantity_field("m", "a_i, Paper C Eq 23")
-    asperity_indentation: np.ndarray = quantity_field("m", "delta_i, Paper C Eq 13")
-    asperity_modulus: np.ndarray = quantity_field(
+    asperity_indentation: np.ndarray = derived_field("m", "delta_i, Paper C Eq 13")
+    asperity_modulus: np.ndarray = derived_field(
         "Pa", "E* at a_i: C_i a_i^gamma, in series with the countersurface (Eq 2.7)")
-    asperities_in_contact: np.ndarray = quantity_field("1", "N = A1 / lambda^2, Eq 3.6")
-    adhesion_force: np.ndarray = quantity_field("N", "N F_adh,i, total (Eq 2.23)")
+    asperities_in_contact: np.ndarray = derived_field("1", "N = A1 / lambda^2, Eq 3.6")
+    adhesion_force: np.ndarray = derived_field("N", "N F_adh,i, total (Eq 2.23)")
     apparent_load: np.ndarray = quantity_field("N", "N F_app,i, total (Eq 2.25)")
     shear_strength: np.ndarray = quantity_field("Pa", "tau used in the adhesion term")
     validity_flags: np.ndarray = quantity_field("1", "bit mask of validity.LIMITS")
     inputs: dict = None  # type: ignore[assignment]
+    #: the checked inputs (and quantities computed on the way) the derived fields follow from
+    _sources: dict = field(default=None, repr=False, compare=False)
+    #: True when the chain has already made the result checks (``evaluate_results``)
+    _results_checked: bool = field(default=False, repr=False, compare=False)
 
 
 def fingerpad_inputs(checked: ChainInputs, work_of_adhesion, loss_fraction, shear_strength,
@@ -325,34 +434,19 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     shape = broadcast_shape([() if isinstance(depth, float) else np.shape(depth)]
                             + [v.shape for v in per_point.values() if v is not None])
     size = math.prod(shape)
+    limits = {"ridge_width": 2.0 * fp.ridge_half_width}
+    if h is not None:
+        limits["hydration_range"] = HYDRATION_DATA_RANGE
     if size < 2 * _BLOCK:
-        out = _levels(options, **per_point)
-    else:   # blocks small enough for the processor's cache, each through the same levels
-        flat = {k: v if v is None or np.ndim(v) == 0 else
-                np.ascontiguousarray(np.broadcast_to(v, shape)).reshape(-1)
-                for k, v in per_point.items()}
-        # one allocation for every field (rows of one array: fewer fresh pages to map)
-        fields = [k for k in _FIELDS if not (k == "shear_strength" and law is None
-                                              and np.ndim(tau_given) == 0)]
-        store = np.empty((len(fields), size))
-        out = dict(zip(fields, store, strict=True))
-        for start in range(0, size, _BLOCK):
-            block = slice(start, start + _BLOCK)
-            part = _levels(options, **{k: v if v is None or np.ndim(v) == 0 else v[block]
-                                       for k, v in flat.items()})
-            for k, row in out.items():
-                row[block] = part[k]
-        out = {k: v.reshape(shape) for k, v in out.items()}
-        if "shear_strength" not in out:
-            out["shear_strength"] = np.broadcast_to(tau_given, shape)
-
-    state = {} if h is None else {"hydration": h, "hydration_range": HYDRATION_DATA_RANGE}
-    flags = evaluate_limits(
-        inputs=checked, contact_ratio=out["contact_ratio"],
-        relative_indentation=out["relative_indentation"],
-        indentation_over_radius=out.pop("indentation_over_radius"), spacing=lam, tip_radius=r,
-        ridge_width=2.0 * fp.ridge_half_width, asperity_indentation=out["asperity_indentation"],
-        saddle_depth=depth, fingerpad_load=f, **state)
+        values = _levels(options, **per_point)
+        out = {k: values[k] for k in _STORED}
+        flags = evaluate_limits(inputs=checked, **_limit_quantities(values, depth, h), **limits)
+        checked_results = False
+    else:
+        out, values, flags = _blocks(options, per_point, shape, size, depth, checked, limits)
+        checked_results = True      # in each block, on its fields (evaluate_results)
+    if "shear_strength" not in out:                 # a constant tau: not stored per point
+        out["shear_strength"] = tau_given
 
     inputs = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
               "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
@@ -369,8 +463,74 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         inputs.update(law.parameters())
     shape = flags.shape             # the broadcast shape of every input
     return FingerTextureResult(
-        **{k: v if v.shape == shape else np.broadcast_to(v, shape) for k, v in out.items()},
-        validity_flags=flags, inputs=inputs)
+        **{k: v if np.shape(v) == shape else np.broadcast_to(v, shape) for k, v in out.items()},
+        validity_flags=flags, inputs=inputs, _sources=values,
+        _results_checked=checked_results)
+
+
+def _limit_quantities(values: dict, depth, hydration) -> dict:
+    """The quantities of ``values`` (the levels' results, or a block of them) that the
+    validity limits test (``validity.evaluate_limits``)."""
+    get = functools.partial(resolve_derived, values=values, rules=RULES)
+    q = {"contact_ratio": get("contact_ratio"),
+         "relative_indentation": get("relative_indentation"),
+         "indentation_over_radius": get("indentation_over_radius"),
+         "spacing": values["spacing"], "tip_radius": values["tip_radius"],
+         "asperity_indentation": get("asperity_indentation"), "saddle_depth": depth,
+         "fingerpad_load": values["normal_load"]}
+    if hydration is not None:
+        q["hydration"] = hydration
+    return q
+
+
+def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: ChainInputs,
+            limits: dict):
+    """The levels over a large input in blocks small enough for the processor's cache, each
+    block's validity limits and result checks made on it there.
+
+    Only the stored fields (:data:`_STORED`) are written out, as rows of one allocation
+    (fewer fresh pages to map); the derived ones are computed when read (:data:`RULES`).
+
+    Returns
+    -------
+    tuple
+        (stored fields by name, each of ``shape``; the sources of the derived fields: the
+        checked inputs; the int64 validity flags of ``shape``).
+    """
+    fp, _micro, law, _applied, _at_contact = options
+    flat = {k: v if v is None or np.ndim(v) == 0 else
+            np.ascontiguousarray(np.broadcast_to(v, shape)).reshape(-1)
+            for k, v in per_point.items()}
+    if not isinstance(depth, float) and np.ndim(depth):
+        depth = np.ascontiguousarray(np.broadcast_to(depth, shape)).reshape(-1)
+    fields = [k for k in _STORED if not (k == "shear_strength" and law is None
+                                         and np.ndim(per_point["tau"]) == 0)]
+    store = np.empty((len(fields), size))
+    out = dict(zip(fields, store, strict=True))
+    flags = np.zeros(size, np.int64)
+    inputs_flags = evaluate_limits(inputs=checked)      # the non-finite inputs, once
+    if inputs_flags.any():
+        flags[:] = np.broadcast_to(inputs_flags, shape).reshape(-1)
+    for start in range(0, size, _BLOCK):
+        block = slice(start, start + _BLOCK)
+        part = {k: v if v is None or np.ndim(v) == 0 else v[block] for k, v in flat.items()}
+        values = _levels(options, **part)
+        for k, row in out.items():
+            row[block] = values[k]
+        h = part["h"]
+        q = _limit_quantities(values, depth if np.ndim(depth) == 0 else depth[block], h)
+        here = flags[block] | evaluate_limits(**q, **limits)
+        get = functools.partial(resolve_derived, values=values, rules=RULES)
+        flags[block] = evaluate_results(
+            here, friction_coefficient=get("friction_coefficient"),
+            friction_force=get("friction_force"), contact_ratio=get("contact_ratio"),
+            real_contact_area=get("real_contact_area"))
+    sources = {k: v for k, v in values.items() if k in _SOURCES}   # a block's constants
+    sources.update({"tip_radius": per_point["r"], "spacing": per_point["lam"],
+                    "normal_load": per_point["f"], "work_of_adhesion": per_point["w"],
+                    "loss_fraction": per_point["beta"], "hydration": per_point["h"],
+                    "countersurface_modulus": per_point["e_cs"]})
+    return ({k: v.reshape(shape) for k, v in out.items()}, sources, flags.reshape(shape))
 
 
 @functools.lru_cache(maxsize=64)
@@ -384,71 +544,50 @@ def _micro_law(fp: Fingerpad):
 #: Points computed together when the inputs are large: a block's intermediate arrays stay in
 #: the processor's cache (each level function is called once per block).
 _BLOCK = 16384
-#: What :func:`_levels` returns: the numeric fields of FingerTextureResult and delta_i / R.
-_FIELDS = ("friction_coefficient", "adhesion_friction_coefficient",
-           "deformation_friction_coefficient", "friction_force", "apparent_contact_area",
-           "ridge_contact_area", "real_contact_area", "contact_ratio", "relative_indentation",
-           "asperity_contact_radius", "asperity_indentation", "asperity_modulus",
-           "asperities_in_contact", "adhesion_force", "apparent_load", "shear_strength",
-           "indentation_over_radius")
+#: The values of :func:`_levels` that are not computed from the inputs per point.
+_SOURCES = ("ridge_area_ratio", "finger", "deformation_load_ratio")
+#: The fields a large result stores (the others follow by :data:`RULES` when read).
+_STORED = ("friction_coefficient", "ridge_contact_area", "asperity_contact_radius",
+           "apparent_load", "shear_strength")
 
 
 def _levels(options, r, lam, f, w, beta, tau, h, e_cs) -> dict:
-    """The chain's levels 1-6 on checked inputs (or a block of them): every result field, and
-    delta_i / R for the validity check.
+    """The chain's levels 1-6 on checked inputs (or a block of them): the values the
+    validity checks read and the stored fields (:data:`_STORED`), with the inputs and the
+    quantities computed on the way, under the names of :data:`RULES`.
 
     Each step is computed by the function that holds its equation, inside
     :class:`~tactile_friction.units.validated` (the inputs were checked at the boundary; the
     levels do not check them again).
     """
     fp, micro, law, applied, at_contact = options
+    v = {"tip_radius": r, "spacing": lam, "normal_load": f, "work_of_adhesion": w,
+         "loss_fraction": beta, "ridge_area_ratio": fp.ridge_area_ratio, "finger": fp,
+         "hydration": h, "countersurface_modulus": e_cs}
+    if applied:
+        v["deformation_load_ratio"] = 1.0                     # Eq 3.9 as printed: F_def = F
+    get = functools.partial(resolve_derived, values=v, rules=RULES)
     with validated():
-        a1_area = fp.ridge_contact_area(f, e_cs)               # Eq 3.5 (A0 of Eq 3.2-3.3)
-        a0_area = a1_area / fp.ridge_area_ratio                # A0 = A1 / (2 a1 eta)
-        n = a1_area / lam**2                                   # Eq 3.6 (square texture)
-        f_i = f / n                                            # load per asperity
-        f_adh_i = pull_off_force(r, w)                         # Eq 2.23
-        f_app_i = apparent_load(f_i, f_adh_i)                  # Eq 2.25
-        a_ref = micro.contact_radius(r, f_app_i)               # Paper C Eq 23 (Eq 2.27)
+        v["ridge_contact_area"] = fp.ridge_contact_area(f, e_cs)    # Eq 3.5 (A0: Eq 3.2-3.3)
+        n = get("asperities_in_contact")                             # Eq 3.6 (square texture)
+        f_app_i = apparent_load(f / n, get("asperity_adhesion_force"))   # Eq 2.23, 2.25
+        a_ref = micro.contact_radius(r, f_app_i)                     # Paper C Eq 23 (Eq 2.27)
         if h is None and e_cs is None:
             a_i = a_ref
-            e_i = micro.modulus(a_i)
-        else:                                                  # softened SC, compliant surface
-            c_i = fp.micro_coefficient * (1.0 if h is None else
-                                          micro_modulus_factor(h, fp.micro_exponent))
+        else:                                                        # softened SC, compliant
             e_ser = np.inf if e_cs is None else e_cs
-            a_i = power_law_series_contact_radius(r, f_app_i, c_i, fp.micro_exponent, e_ser)
-            e_i = power_law_series_modulus(a_i, c_i, fp.micro_exponent, e_ser)
-        real_area = n * np.pi * a_i**2                         # N circular spots
-        rel = a_i / r                                          # Eq 3.8 step by step
-        delta_i = jkr_indentation_from_contact_radius(r, a_i, f_i, f_app_i)  # Paper C Eq 13
-        f_app = n * f_app_i
+            a_i = power_law_series_contact_radius(r, f_app_i, _micro_coefficient(fp, h),
+                                                  fp.micro_exponent, e_ser)
+        v["asperity_contact_radius"] = a_i
+        f_app = v["apparent_load"] = n * f_app_i
         if law is None:
-            if tau.shape != real_area.shape:
-                tau = np.broadcast_to(tau, np.broadcast_shapes(tau.shape, real_area.shape))
+            if np.shape(tau) != np.shape(a_i):
+                tau = np.broadcast_to(tau, np.broadcast_shapes(np.shape(tau), np.shape(a_i)))
         elif at_contact or a_i is a_ref:
-            tau = law.evaluate(real_area, f, adhesive_load=f_app)
+            tau = law.evaluate(get("real_contact_area"), f, adhesive_load=f_app)
         else:   # the interface's tau of the calibrated contact (finger's own SC, rigid surface)
-            tau = law.evaluate(n * np.pi * a_ref**2, f, adhesive_load=f_app)
-        f_adh_fr = adhesion_friction_force(tau, real_area)                   # Eq 2.3
-        f_def = deformation_friction_force(beta, rel, f if applied else f_app)  # Eq 2.4
-    f_mu = f_adh_fr + f_def                                                  # Eq 2.2, 3.9
-    # mu = F_mu / F (Eq 2.1) of checked arrays: friction.friction_coefficient would check
-    # both again, three times over, in the hot path
-    return {"friction_coefficient": f_mu / f,
-            "adhesion_friction_coefficient": f_adh_fr / f,
-            "deformation_friction_coefficient": f_def / f,
-            "friction_force": f_mu,
-            "apparent_contact_area": a0_area,
-            "ridge_contact_area": a1_area,
-            "real_contact_area": real_area,
-            "contact_ratio": real_area / a0_area,              # Eq 3.7 step by step
-            "relative_indentation": rel,
-            "asperity_contact_radius": a_i,
-            "asperity_indentation": delta_i,
-            "asperity_modulus": e_i,
-            "asperities_in_contact": n,
-            "adhesion_force": n * f_adh_i,
-            "apparent_load": f_app,
-            "shear_strength": tau,
-            "indentation_over_radius": delta_i / r}
+            tau = law.evaluate(_spots_area(n, a_ref), f, adhesive_load=f_app)
+        v["shear_strength"] = tau
+        get("friction_coefficient")                 # Eq 2.1-2.4, 3.9: tau A_real/F + def.
+        get("indentation_over_radius")              # delta_i (Paper C Eq 13) / R
+    return v
