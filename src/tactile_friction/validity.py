@@ -360,7 +360,8 @@ LIMIT_QUANTITIES = frozenset(
 
 
 def _violated(lim: Limit, quantities: dict):
-    """Where limit ``lim`` is violated: a bool for plain numbers, else a bool array."""
+    """Where limit ``lim`` is violated: a bool for plain numbers, False for arrays no element
+    of which violates it (one reduction finds that), else a bool array."""
     q = quantities[lim.argument]
     if lim.comparison == "outside":
         low, high = quantities[lim.reference]
@@ -375,9 +376,17 @@ def _violated(lim: Limit, quantities: dict):
     q = np.asarray(q, dtype=float)
     bound = lim.value
     if ref is not None:
+        if np.ndim(ref) == 0 and math.isnan(ref):
+            return False                # a comparison with NaN is False (unknown: no flag)
         ref = np.asarray(ref, dtype=float)
         bound = ref if lim.value == 1.0 else lim.value * ref
-    return COMPARISONS[lim.comparison](q, bound)
+    compare = COMPARISONS[lim.comparison]
+    if np.ndim(bound) == 0 and q.ndim and q.size:
+        # the extreme element (NaN ignored) tells whether any violates: one reduction
+        extreme = (np.fmax if lim.comparison in (">", ">=") else np.fmin).reduce(q, axis=None)
+        if not compare(extreme, bound):
+            return False
+    return compare(q, bound)
 
 
 def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
@@ -427,6 +436,10 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
         if isinstance(violated, bool):
             if violated:
                 hits.append((lim.bit, True))
+            else:   # nowhere: the quantities still set the shape of the flags
+                shapes.append(_shape(quantities[lim.argument]))
+                if lim.reference and lim.comparison != "outside":
+                    shapes.append(_shape(quantities[lim.reference]))
             continue
         shapes.append(violated.shape)
         if violated.any():
