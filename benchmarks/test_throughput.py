@@ -61,6 +61,16 @@ def test_power_baseline(benchmark, finger_points, throughput):
         "points_per_second": N_FINGER / benchmark.stats.stats.median}
 
 
+def _median_seconds(fn, rounds: int = 5) -> float:
+    fn()
+    times = []
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times))
+
+
 def test_finger_on_texture_chain(benchmark, finger_points, throughput):
     r, lam, f = finger_points
     res = benchmark(finger_on_texture, r, lam, f, shear_strength=2e6)
@@ -75,6 +85,21 @@ def test_finger_on_texture_chain(benchmark, finger_points, throughput):
         info["baseline"] = "np.power-equivalents per point (chain time / np.power time)"
         benchmark.extra_info["power_equivalents"] = info["ratio"]
     throughput["fingerpad-on-texture chain"] = info
+    # the fields derived when read (results.derived_field) cost their time then: the chain
+    # with every field read, as a caller that wants them all (to_dict) pays
+    names = list(res.units())
+
+    def every_field():
+        out = finger_on_texture(r, lam, f, shear_strength=2e6)
+        return [getattr(out, k) for k in names]
+
+    seconds = _median_seconds(every_field)
+    whole = {"points_per_second": N_FINGER / seconds,
+             "target": "(reported: the derived fields computed too)"}
+    if base:
+        whole["ratio"] = base["points_per_second"] * seconds / N_FINGER
+        whole["baseline"] = "np.power-equivalents per point"
+    throughput["fingerpad-on-texture chain, every field read"] = whole
 
 
 def _plain_hertz(radius=5e-6, load=1.0, modulus=1e6):

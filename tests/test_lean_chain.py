@@ -1,6 +1,7 @@
 """The lean fingerpad chain: each input validated once, compact validity flags, blocks, and the
 scalar fast paths of ``api.predict`` (issue: lean chain). No timings here; see benchmarks/."""
 
+import dataclasses
 import importlib
 import threading
 
@@ -230,6 +231,90 @@ def test_blocks_with_broadcast_inputs_law_hydration_and_countersurface():
     parts = [finger_on_texture(r[i:i + 1], 50e-6, f, **{**kw, "countersurface_modulus":
                                                         cs[i:i + 1]}) for i in range(rows)]
     _compare(big, parts)
+
+
+def test_blocks_with_the_apparent_deformation_load_and_a_law_evaluated_on_the_contact():
+    n = 2 * BLOCK + 77
+    r, lam, f = _points(n, seed=11)
+    kw = {"shear_law": EffectiveLoadFriction(0.3), "deformation_load": "apparent",
+          "shear_strength_at": "contact", "hydration": 97.0}
+    big = finger_on_texture(r, lam, f, **kw)
+    step = BLOCK // 2
+    parts = [finger_on_texture(r[i:i + step], lam[i:i + step], f[i:i + step], **kw)
+             for i in range(0, n, step)]
+    _compare(big, parts)
+
+
+def test_a_large_result_stores_four_rows_and_derives_the_others_when_read():
+    n = 2 * BLOCK + 1
+    r, lam, f = _points(n, seed=5)
+    big = finger_on_texture(r, lam, f, shear_strength=2e6)
+    rows = {k for k, v in vars(big).items() if isinstance(v, np.ndarray) and v.size == n
+            and v.strides != (0,) and k != "validity_flags"}
+    assert rows == {"friction_coefficient", "ridge_contact_area", "asperity_contact_radius",
+                    "apparent_load"}
+    assert len({id(getattr(big, k).base) for k in rows}) == 1     # rows of one allocation
+    derived = [fld.name for fld in dataclasses.fields(big) if fld.metadata.get("derived")]
+    assert derived and not any(k in vars(big) for k in derived)
+    ratio = big.contact_ratio                            # computed once, then kept
+    assert big.contact_ratio is ratio and ratio.shape == (n,)
+    # each by its rule (Eq 3.6, 3.7, 2.1-2.4), from the stored fields and the inputs
+    n_asp = big.ridge_contact_area / lam**2
+    np.testing.assert_array_equal(big.asperities_in_contact, n_asp)
+    np.testing.assert_array_equal(big.real_contact_area,
+                                  n_asp * np.pi * big.asperity_contact_radius**2)
+    np.testing.assert_array_equal(ratio, big.real_contact_area / big.apparent_contact_area)
+    np.testing.assert_array_equal(big.friction_coefficient,
+                                  big.adhesion_friction_coefficient
+                                  + big.deformation_friction_coefficient)
+    np.testing.assert_array_equal(big.friction_force, big.friction_coefficient * f)
+
+
+def test_fields_all_computes_every_field_with_the_levels_with_the_bits_read_later():
+    n = 2 * BLOCK + 9
+    r, lam, f = _points(n, seed=6)
+    kw = {"shear_law": EffectiveLoadFriction(0.3), "hydration": 97.0}
+    lazy = finger_on_texture(r, lam, f, **kw)
+    eager = finger_on_texture(r, lam, f, **kw, fields="all")
+    assert all(k in vars(eager) for k in eager.units())
+    for key, value in _fields(eager).items():
+        np.testing.assert_array_equal(value, _fields(lazy)[key], err_msg=key)
+    some = finger_on_texture(r, lam, f, **kw, fields=["contact_ratio"])
+    assert "contact_ratio" in vars(some) and "real_contact_area" not in vars(some)
+    with pytest.raises(InputError, match="'mu': not a result field"):
+        finger_on_texture(r[:3], lam[:3], f[:3], **kw, fields=["mu"])
+    with pytest.raises(InputError, match="'validity_flags'"):
+        finger_on_texture(r, lam, f, **kw, fields="validity_flags")
+
+
+def test_a_small_result_keeps_what_its_levels_computed_and_agrees_with_the_rules():
+    from tactile_friction.models.finger_on_texture import RULES
+    from tactile_friction.results import resolve_derived
+
+    r, lam, f = _points(300, seed=9)
+    kw = {"shear_law": EffectiveLoadFriction(0.3), "hydration": 97.0,
+          "countersurface_modulus": 2e7, "deformation_load": "apparent"}
+    res = finger_on_texture(r, lam, f, **kw)
+    stored = {k: getattr(res, k) for k in ("friction_coefficient", "ridge_contact_area",
+                                           "asperity_contact_radius", "apparent_load",
+                                           "shear_strength")}
+    sources = {"tip_radius": r, "spacing": lam, "normal_load": f, "work_of_adhesion": 0.02,
+               "loss_fraction": 0.55, "hydration": 97.0, "countersurface_modulus": 2e7,
+               "finger": res._sources["finger"],
+               "ridge_area_ratio": res._sources["finger"].ridge_area_ratio}
+    values = {**stored, **sources}
+    levels = res._sources                   # what the levels computed, by name
+    for name in RULES:
+        if name == "friction_coefficient":
+            continue                                     # stored (the levels' sum)
+        want = resolve_derived(name, values, RULES)
+        np.testing.assert_array_equal(levels.get(name, getattr(res, name)), want,
+                                      err_msg=name)      # the same function, the same bits
+        if name in levels and hasattr(res, name):
+            np.testing.assert_array_equal(getattr(res, name), want, err_msg=name)
+    np.testing.assert_array_equal(res.friction_coefficient,
+                                  values["adhesion_friction_coefficient"]
+                                  + values["deformation_friction_coefficient"])
 
 
 def test_scalar_chain_gives_the_one_element_results():

@@ -8,6 +8,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from .units import validated
 from .validity import RESULT_FIELDS, describe, evaluate_results, is_valid
 
 __all__ = ["ResultMixin", "derived_field", "quantity_field", "resolve_derived"]
@@ -76,8 +77,13 @@ def resolve_derived(name: str, values, rules: dict):
     except KeyError:
         pass
     arguments, function = rules[name]
-    value = function(*(resolve_derived(a, values, rules) for a in arguments))
-    values[name] = value
+    args = []
+    for a in arguments:
+        try:
+            args.append(values[a])
+        except KeyError:
+            args.append(resolve_derived(a, values, rules))
+    value = values[name] = function(*args)
     return value
 
 
@@ -148,12 +154,31 @@ class ResultMixin:
         sources = own.get("_sources")
         if sources is None:
             sources = own["_sources"] = {}
-        value = resolve_derived(name, _Known(own, sources), rules)
+        with validated():       # from checked inputs and the chain's own results
+            value = resolve_derived(name, _Known(own, sources), rules)
         shape = np.shape(own.get("validity_flags"))
         if np.shape(value) != shape:
             value = np.broadcast_to(value, shape)
         own[name] = value
         return value
+
+    @classmethod
+    def with_known(cls, known: dict, **fields):
+        """The result of ``fields`` whose derived fields in ``known`` are computed already
+        (a chain that computed them on the way): they are set before ``__init__``, so that its
+        checks read them rather than derive them again.
+
+        Parameters
+        ----------
+        known : dict
+            Derived fields (:func:`derived_field`) by name, each of the result's shape.
+        **fields
+            The ``__init__`` arguments.
+        """
+        result = cls.__new__(cls)
+        result.__dict__.update(known)
+        result.__init__(**fields)
+        return result
 
     def __post_init__(self):
         flags = getattr(self, "validity_flags", None)

@@ -277,7 +277,9 @@ def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, defaults
               "hydration": v["hydration"],
               "countersurface_modulus": defaults.get("countersurface_modulus")}
     if surface is None:
-        res = finger_on_texture(v["tip_radius"], v["spacing"], v["normal_load"], **common)
+        # every field is written: computed with the levels, in the cache (fields="all")
+        res = finger_on_texture(v["tip_radius"], v["spacing"], v["normal_load"], **common,
+                                fields="all")
         fields = _FIELDS
     else:
         from .models.finger_on_surface import finger_on_surface

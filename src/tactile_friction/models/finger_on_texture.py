@@ -57,6 +57,7 @@ option ``deformation_load="apparent"`` multiplies by the total apparent load ins
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 import operator
@@ -174,23 +175,6 @@ def _spots_area(asperities, contact_radius):
     return asperities * np.pi * contact_radius**2
 
 
-def _pull_off(tip_radius, work_of_adhesion):
-    with validated():
-        return pull_off_force(tip_radius, work_of_adhesion)              # Eq 2.23
-
-
-def _asperities(ridge_contact_area, spacing):
-    with validated():
-        return asperities_in_contact(ridge_contact_area, spacing)         # Eq 3.6
-
-
-def _indentation(tip_radius, contact_radius, normal_load, apparent_load_total):
-    # Paper C Eq 13 per asperity: F_i / F_app,i = F / (N F_app,i), so the totals serve
-    with validated():
-        return jkr_indentation_from_contact_radius(tip_radius, contact_radius, normal_load,
-                                                   apparent_load_total)
-
-
 def _micro_coefficient(finger: Fingerpad, hydration):
     """C_i of the stratum corneum at a Corneometer reading (``micro_modulus_factor``; the
     finger's own C_i without one) [Pa m^-gamma]."""
@@ -201,41 +185,38 @@ def _micro_coefficient(finger: Fingerpad, hydration):
 
 def _asperity_modulus(contact_radius, finger: Fingerpad, hydration, countersurface_modulus):
     """E* at a_i: C_i a_i^gamma, in series with the countersurface (Eq 2.7) [Pa]."""
-    with validated():
-        if hydration is None and countersurface_modulus is None:
-            return _micro_law(finger).modulus(contact_radius)
-        e_ser = np.inf if countersurface_modulus is None else countersurface_modulus
-        return power_law_series_modulus(contact_radius, _micro_coefficient(finger, hydration),
-                                        finger.micro_exponent, e_ser)
+    if hydration is None and countersurface_modulus is None:
+        return _micro_law(finger).modulus(contact_radius)
+    e_ser = np.inf if countersurface_modulus is None else countersurface_modulus
+    return power_law_series_modulus(contact_radius, _micro_coefficient(finger, hydration),
+                                    finger.micro_exponent, e_ser)
 
 
 def _adhesion_coefficient(shear_strength, real_contact_area, normal_load):
-    with validated():       # Eq 2.3 over the load: tau A_real / F
-        return adhesion_friction_force(shear_strength, real_contact_area) / normal_load
-
-
-def _deformation_coefficient(loss_fraction, relative_indentation, load_ratio):
-    with validated():       # Eq 2.4 over the applied load: 3/16 beta (a_i/R) F_def / F
-        return deformation_friction_force(loss_fraction, relative_indentation, load_ratio)
+    """tau A_real / F: Eq 2.3 over the applied load [-]."""
+    return adhesion_friction_force(shear_strength, real_contact_area) / normal_load
 
 
 #: How the quantities of :class:`FingerTextureResult` follow from the few the levels must
 #: compute (A1, a_i, N F_app,i, and tau for a law) and the checked inputs: name ->
-#: (arguments, function) (``results.resolve_derived``). The chain computes them by these
-#: rules too (in each block, for the friction coefficient and the validity checks), so a
-#: field read later has the bits the checks saw.
+#: (arguments, function) (``results.resolve_derived``), the functions called inside
+#: ``units.validated``. The chain computes them by these rules too (in each block, for the
+#: friction coefficient and the validity checks), so a field read later has the bits the
+#: checks saw. Paper C Eq 13 takes F_i / F_app,i, which is F / (N F_app,i): the totals serve.
 RULES = {
-    "asperities_in_contact": (("ridge_contact_area", "spacing"), _asperities),  # Eq 3.6
+    "asperities_in_contact": (("ridge_contact_area", "spacing"),
+                              asperities_in_contact),                           # Eq 3.6
     "apparent_contact_area": (("ridge_contact_area", "ridge_area_ratio"),
                               operator.truediv),                                # A0 = A1/(2 a1 eta)
-    "asperity_adhesion_force": (("tip_radius", "work_of_adhesion"), _pull_off),  # Eq 2.23
+    "asperity_adhesion_force": (("tip_radius", "work_of_adhesion"), pull_off_force),  # Eq 2.23
     "adhesion_force": (("asperities_in_contact", "asperity_adhesion_force"), operator.mul),
     "real_contact_area": (("asperities_in_contact", "asperity_contact_radius"), _spots_area),
     "contact_ratio": (("real_contact_area", "apparent_contact_area"), operator.truediv),  # Eq 3.7
     "relative_indentation": (("asperity_contact_radius", "tip_radius"),
                              operator.truediv),                                 # Eq 3.8
     "asperity_indentation": (("tip_radius", "asperity_contact_radius", "normal_load",
-                              "apparent_load"), _indentation),                  # Paper C Eq 13
+                              "apparent_load"),
+                             jkr_indentation_from_contact_radius),              # Paper C Eq 13
     "indentation_over_radius": (("asperity_indentation", "tip_radius"), operator.truediv),
     "asperity_modulus": (("asperity_contact_radius", "finger", "hydration",
                           "countersurface_modulus"), _asperity_modulus),
@@ -244,7 +225,7 @@ RULES = {
     "deformation_load_ratio": (("apparent_load", "normal_load"), operator.truediv),
     "deformation_friction_coefficient": (("loss_fraction", "relative_indentation",
                                           "deformation_load_ratio"),
-                                         _deformation_coefficient),             # Eq 2.4
+                                         deformation_friction_force),           # Eq 2.4 / F
     "friction_coefficient": (("adhesion_friction_coefficient",
                               "deformation_friction_coefficient"), operator.add),  # Eq 2.1-2.2
     "friction_force": (("friction_coefficient", "normal_load"), operator.mul),  # Eq 3.9
@@ -289,6 +270,11 @@ class FingerTextureResult(ResultMixin):
     _sources: dict = field(default=None, repr=False, compare=False)
     #: True when the chain has already made the result checks (``evaluate_results``)
     _results_checked: bool = field(default=False, repr=False, compare=False)
+
+
+#: The fields of :class:`FingerTextureResult` derived by :data:`RULES` when read.
+_DERIVED_FIELDS = tuple(f.name for f in dataclasses.fields(FingerTextureResult)
+                        if f.metadata.get("derived"))
 
 
 def fingerpad_inputs(checked: ChainInputs, work_of_adhesion, loss_fraction, shear_strength,
@@ -354,7 +340,8 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
                       deformation_load: str = "applied", asperity_height=np.nan,
                       saddle_height=np.nan, hydration=None,
                       countersurface_modulus=None,
-                      shear_strength_at: str = "reference") -> FingerTextureResult:
+                      shear_strength_at: str = "reference",
+                      fields=None) -> FingerTextureResult:
     r"""Coefficient of friction of a fingerpad on a regular texture (Eq 3.2-3.9, Paper C).
 
     Inputs broadcast together. A NaN or infinite element of an array input gives NaN results
@@ -405,6 +392,14 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         (``effective-load``, ``pressure``) cancels the larger area. The same without either
         input.
 
+    fields : iterable of str or "all", optional
+        For a large input (at least ``2 * _BLOCK`` points): the derived fields to compute
+        with the levels, in the processor's cache (``"all"``: every field), for a caller
+        that reads them all (``sweep``). By default only the friction coefficient and the
+        quantities the levels must compute are stored; the other fields are computed when
+        read (:data:`RULES`), each in one pass over memory. Smaller inputs keep every field
+        their levels computed.
+
     Returns
     -------
     FingerTextureResult
@@ -437,13 +432,15 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     limits = {"ridge_width": 2.0 * fp.ridge_half_width}
     if h is not None:
         limits["hydration_range"] = HYDRATION_DATA_RANGE
+    wanted = _wanted_fields(fields)
     if size < 2 * _BLOCK:
         values = _levels(options, **per_point)
         out = {k: values[k] for k in _STORED}
         flags = evaluate_limits(inputs=checked, **_limit_quantities(values, depth, h), **limits)
         checked_results = False
     else:
-        out, values, flags = _blocks(options, per_point, shape, size, depth, checked, limits)
+        out, known, values, flags = _blocks(options, per_point, shape, size, depth, checked,
+                                            limits, wanted)
         checked_results = True      # in each block, on its fields (evaluate_results)
     if "shear_strength" not in out:                 # a constant tau: not stored per point
         out["shear_strength"] = tau_given
@@ -462,10 +459,31 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     else:
         inputs.update(law.parameters())
     shape = flags.shape             # the broadcast shape of every input
-    return FingerTextureResult(
-        **{k: v if np.shape(v) == shape else np.broadcast_to(v, shape) for k, v in out.items()},
-        validity_flags=flags, inputs=inputs, _sources=values,
-        _results_checked=checked_results)
+    # a small result keeps the derived fields its levels computed (nothing to derive again)
+    if not checked_results:
+        known = {k: values[k] for k in _DERIVED_FIELDS if k in values}
+    if shape:           # (a scalar result's values are all scalars)
+        known = {k: v if np.shape(v) == shape else np.broadcast_to(v, shape)
+                 for k, v in known.items()}
+        out = {k: v if np.shape(v) == shape else np.broadcast_to(v, shape)
+               for k, v in out.items()}
+    return FingerTextureResult.with_known(known, **out, validity_flags=flags, inputs=inputs,
+                                          _sources=values, _results_checked=checked_results)
+
+
+def _wanted_fields(fields) -> tuple:
+    """The names of ``fields`` (``finger_on_texture(fields=)``), checked."""
+    if fields is None:
+        return ()
+    if isinstance(fields, str):
+        return _DERIVED_FIELDS if fields == "all" else _wanted_fields([fields])
+    wanted = tuple(fields)
+    known = FingerTextureResult.units()
+    unknown = [k for k in wanted if k not in known or k == "validity_flags"]
+    if unknown:
+        raise InputError(f"fields = {', '.join(map(repr, unknown))}: not a result field "
+                         f"(expected 'all' or names among {', '.join(known)})")
+    return wanted
 
 
 def _limit_quantities(values: dict, depth, hydration) -> dict:
@@ -484,20 +502,21 @@ def _limit_quantities(values: dict, depth, hydration) -> dict:
 
 
 def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: ChainInputs,
-            limits: dict):
+            limits: dict, wanted: tuple):
     """The levels over a large input in blocks small enough for the processor's cache, each
     block's validity limits and result checks made on it there.
 
-    Only the stored fields (:data:`_STORED`) are written out, as rows of one allocation
-    (fewer fresh pages to map); the derived ones are computed when read (:data:`RULES`).
+    The stored fields (:data:`_STORED`) and the derived ones in ``wanted`` are written out, as
+    rows of one allocation (fewer fresh pages to map); the other derived ones are computed
+    when read (:data:`RULES`).
 
     Returns
     -------
     tuple
-        (stored fields by name, each of ``shape``; the sources of the derived fields: the
-        checked inputs; the int64 validity flags of ``shape``).
+        (stored fields by name, each of ``shape``; the derived fields written; the sources
+        of the others: the checked inputs; the int64 validity flags of ``shape``).
     """
-    fp, _micro, law, _applied, _at_contact = options
+    fp, _micro, law, applied, _at_contact = options
     flat = {k: v if v is None or np.ndim(v) == 0 else
             np.ascontiguousarray(np.broadcast_to(v, shape)).reshape(-1)
             for k, v in per_point.items()}
@@ -505,8 +524,9 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
         depth = np.ascontiguousarray(np.broadcast_to(depth, shape)).reshape(-1)
     fields = [k for k in _STORED if not (k == "shear_strength" and law is None
                                          and np.ndim(per_point["tau"]) == 0)]
+    fields += [k for k in wanted if k not in fields and k in _DERIVED_FIELDS]
     store = np.empty((len(fields), size))
-    out = dict(zip(fields, store, strict=True))
+    rows = dict(zip(fields, store, strict=True))
     flags = np.zeros(size, np.int64)
     inputs_flags = evaluate_limits(inputs=checked)      # the non-finite inputs, once
     if inputs_flags.any():
@@ -515,22 +535,26 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
         block = slice(start, start + _BLOCK)
         part = {k: v if v is None or np.ndim(v) == 0 else v[block] for k, v in flat.items()}
         values = _levels(options, **part)
-        for k, row in out.items():
-            row[block] = values[k]
-        h = part["h"]
-        q = _limit_quantities(values, depth if np.ndim(depth) == 0 else depth[block], h)
+        with validated():       # a wanted field the levels do not compute, by its rule
+            for k, row in rows.items():
+                row[block] = values[k] if k in values else resolve_derived(k, values, RULES)
+        q = _limit_quantities(values, depth if np.ndim(depth) == 0 else depth[block],
+                              part["h"])
         here = flags[block] | evaluate_limits(**q, **limits)
-        get = functools.partial(resolve_derived, values=values, rules=RULES)
         flags[block] = evaluate_results(
-            here, friction_coefficient=get("friction_coefficient"),
-            friction_force=get("friction_force"), contact_ratio=get("contact_ratio"),
-            real_contact_area=get("real_contact_area"))
-    sources = {k: v for k, v in values.items() if k in _SOURCES}   # a block's constants
+            here, friction_coefficient=values["friction_coefficient"],
+            friction_force=values["friction_force"], contact_ratio=values["contact_ratio"],
+            real_contact_area=values["real_contact_area"])
+    sources = {"ridge_area_ratio": fp.ridge_area_ratio, "finger": fp}
+    if applied:
+        sources["deformation_load_ratio"] = 1.0
     sources.update({"tip_radius": per_point["r"], "spacing": per_point["lam"],
                     "normal_load": per_point["f"], "work_of_adhesion": per_point["w"],
                     "loss_fraction": per_point["beta"], "hydration": per_point["h"],
                     "countersurface_modulus": per_point["e_cs"]})
-    return ({k: v.reshape(shape) for k, v in out.items()}, sources, flags.reshape(shape))
+    rows = {k: v.reshape(shape) for k, v in rows.items()}
+    stored = {k: rows.pop(k) for k in fields if k in _STORED}
+    return stored, rows, sources, flags.reshape(shape)
 
 
 @functools.lru_cache(maxsize=64)
@@ -544,50 +568,59 @@ def _micro_law(fp: Fingerpad):
 #: Points computed together when the inputs are large: a block's intermediate arrays stay in
 #: the processor's cache (each level function is called once per block).
 _BLOCK = 16384
-#: The values of :func:`_levels` that are not computed from the inputs per point.
-_SOURCES = ("ridge_area_ratio", "finger", "deformation_load_ratio")
 #: The fields a large result stores (the others follow by :data:`RULES` when read).
 _STORED = ("friction_coefficient", "ridge_contact_area", "asperity_contact_radius",
            "apparent_load", "shear_strength")
 
 
 def _levels(options, r, lam, f, w, beta, tau, h, e_cs) -> dict:
-    """The chain's levels 1-6 on checked inputs (or a block of them): the values the
-    validity checks read and the stored fields (:data:`_STORED`), with the inputs and the
-    quantities computed on the way, under the names of :data:`RULES`.
+    """The chain's levels 1-6 on checked inputs (or a block of them): the stored fields
+    (:data:`_STORED`), the derived ones the validity checks read, and the inputs, under the
+    names of :data:`RULES`.
 
     Each step is computed by the function that holds its equation, inside
     :class:`~tactile_friction.units.validated` (the inputs were checked at the boundary; the
-    levels do not check them again).
+    levels do not check them again), and each derived quantity as its rule in :data:`RULES`
+    computes it (the same function of the same arguments: a test holds them equal).
     """
     fp, micro, law, applied, at_contact = options
-    v = {"tip_radius": r, "spacing": lam, "normal_load": f, "work_of_adhesion": w,
-         "loss_fraction": beta, "ridge_area_ratio": fp.ridge_area_ratio, "finger": fp,
-         "hydration": h, "countersurface_modulus": e_cs}
-    if applied:
-        v["deformation_load_ratio"] = 1.0                     # Eq 3.9 as printed: F_def = F
-    get = functools.partial(resolve_derived, values=v, rules=RULES)
     with validated():
-        v["ridge_contact_area"] = fp.ridge_contact_area(f, e_cs)    # Eq 3.5 (A0: Eq 3.2-3.3)
-        n = get("asperities_in_contact")                             # Eq 3.6 (square texture)
-        f_app_i = apparent_load(f / n, get("asperity_adhesion_force"))   # Eq 2.23, 2.25
-        a_ref = micro.contact_radius(r, f_app_i)                     # Paper C Eq 23 (Eq 2.27)
+        a1 = fp.ridge_contact_area(f, e_cs)                   # Eq 3.5 (A0: Eq 3.2-3.3)
+        n = asperities_in_contact(a1, lam)                    # Eq 3.6 (square texture)
+        f_adh_i = pull_off_force(r, w)                        # Eq 2.23
+        f_app_i = apparent_load(f / n, f_adh_i)               # Eq 2.25 at F_i = F / N
+        a_ref = micro.contact_radius(r, f_app_i)              # Paper C Eq 23 (Eq 2.27)
         if h is None and e_cs is None:
             a_i = a_ref
-        else:                                                        # softened SC, compliant
+        else:                                                 # softened SC, compliant surface
             e_ser = np.inf if e_cs is None else e_cs
             a_i = power_law_series_contact_radius(r, f_app_i, _micro_coefficient(fp, h),
                                                   fp.micro_exponent, e_ser)
-        v["asperity_contact_radius"] = a_i
-        f_app = v["apparent_load"] = n * f_app_i
+        f_app = n * f_app_i
+        real_area = _spots_area(n, a_i)                       # N circular spots
         if law is None:
             if np.shape(tau) != np.shape(a_i):
                 tau = np.broadcast_to(tau, np.broadcast_shapes(np.shape(tau), np.shape(a_i)))
         elif at_contact or a_i is a_ref:
-            tau = law.evaluate(get("real_contact_area"), f, adhesive_load=f_app)
+            tau = law.evaluate(real_area, f, adhesive_load=f_app)
         else:   # the interface's tau of the calibrated contact (finger's own SC, rigid surface)
             tau = law.evaluate(_spots_area(n, a_ref), f, adhesive_load=f_app)
-        v["shear_strength"] = tau
-        get("friction_coefficient")                 # Eq 2.1-2.4, 3.9: tau A_real/F + def.
-        get("indentation_over_radius")              # delta_i (Paper C Eq 13) / R
-    return v
+        rel = a_i / r                                         # Eq 3.8 step by step
+        delta_i = jkr_indentation_from_contact_radius(r, a_i, f, f_app)   # Paper C Eq 13
+        load_ratio = 1.0 if applied else f_app / f            # Eq 3.9 as printed: F_def = F
+        mu_adh = _adhesion_coefficient(tau, real_area, f)     # Eq 2.3 / F
+        mu_def = deformation_friction_force(beta, rel, load_ratio)    # Eq 2.4 / F
+        mu = mu_adh + mu_def                                  # Eq 2.1-2.2, 3.9
+        a0 = a1 / fp.ridge_area_ratio                         # A0 = A1 / (2 a1 eta)
+    return {"tip_radius": r, "spacing": lam, "normal_load": f, "work_of_adhesion": w,
+            "loss_fraction": beta, "ridge_area_ratio": fp.ridge_area_ratio, "finger": fp,
+            "hydration": h, "countersurface_modulus": e_cs,
+            "ridge_contact_area": a1, "asperities_in_contact": n,
+            "asperity_adhesion_force": f_adh_i, "asperity_contact_radius": a_i,
+            "apparent_load": f_app, "real_contact_area": real_area, "shear_strength": tau,
+            "relative_indentation": rel, "asperity_indentation": delta_i,
+            "indentation_over_radius": delta_i / r, "deformation_load_ratio": load_ratio,
+            "adhesion_friction_coefficient": mu_adh,
+            "deformation_friction_coefficient": mu_def, "friction_coefficient": mu,
+            "friction_force": mu * f, "apparent_contact_area": a0,
+            "contact_ratio": real_area / a0}                # Eq 3.7 step by step
