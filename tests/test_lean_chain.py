@@ -73,7 +73,8 @@ def test_validated_skips_checks_only_inside_and_only_in_its_thread():
 
     with validated():
         assert check_array(-1.0, "radius", "m") == -1.0
-        assert isinstance(check_array(2.0, "radius", "m"), np.float64)
+        assert type(check_array(2.0, "radius", "m")) is float       # a plain float stays one
+        assert isinstance(check_array(np.array(2.0), "radius", "m"), np.float64)
         arr = np.array([1.0, -2.0])
         assert check_array(arr, "radius", "m") is arr
         t = threading.Thread(target=other_thread)
@@ -270,6 +271,41 @@ def test_a_large_result_stores_four_rows_and_derives_the_others_when_read():
     np.testing.assert_array_equal(big.friction_force, big.friction_coefficient * f)
 
 
+def test_fields_derived_later_follow_the_inputs_as_they_were_at_the_call():
+    n = 2 * BLOCK + 3                       # large: fields derived when read
+    r, lam, f = _points(n, seed=8)
+    h = np.full(50, 97.0)                   # small: asperity_modulus derived when read
+    big = finger_on_texture(r, lam, f, shear_strength=2e6)
+    small = finger_on_texture(r[:50], lam[:50], f[:50], shear_strength=2e6, hydration=h)
+    want_big = finger_on_texture(r.copy(), lam.copy(), f.copy(), shear_strength=2e6)
+    want_small = finger_on_texture(r[:50].copy(), lam[:50].copy(), f[:50].copy(),
+                                   shear_strength=2e6, hydration=h.copy())
+    r[:], lam[:], f[:], h[:] = 1e-6, 200e-6, 3.0, 42.0      # the caller reuses its arrays
+    for key, value in _fields(want_big).items():
+        np.testing.assert_array_equal(getattr(big, key), value, err_msg=key)
+    for key, value in _fields(want_small).items():
+        np.testing.assert_array_equal(getattr(small, key), value, err_msg=key)
+
+
+def test_a_copy_by_replace_derives_on_its_own_and_is_checked_again():
+    n = 2 * BLOCK + 3
+    r, lam, f = np.full(n, 5e-6), np.full(n, 50e-6), np.linspace(0.5, 2.0, n)
+    res = finger_on_texture(r, lam, f, shear_strength=2e6)
+    assert bool(res.valid.all())
+    twice = dataclasses.replace(res, ridge_contact_area=2.0 * res.ridge_contact_area,
+                                friction_coefficient=np.full(n, 100.0))
+    np.testing.assert_array_equal(twice.asperities_in_contact,
+                                  2.0 * res.ridge_contact_area / lam**2)
+    np.testing.assert_array_equal(res.asperities_in_contact, res.ridge_contact_area / lam**2)
+    assert not twice.valid.any()            # mu = 100 is beyond any measured friction
+    assert "_results_checked" not in {fld.name for fld in dataclasses.fields(res)}
+
+
+def test_empty_inputs_give_empty_results():
+    res = finger_on_texture(np.array([]), 50e-6, 1.0, shear_strength=2e6)
+    assert res.friction_coefficient.shape == (0,) and res.contact_ratio.shape == (0,)
+
+
 def test_fields_all_computes_every_field_with_the_levels_with_the_bits_read_later():
     n = 2 * BLOCK + 9
     r, lam, f = _points(n, seed=6)
@@ -298,20 +334,24 @@ def test_a_small_result_keeps_what_its_levels_computed_and_agrees_with_the_rules
     stored = {k: getattr(res, k) for k in ("friction_coefficient", "ridge_contact_area",
                                            "asperity_contact_radius", "apparent_load",
                                            "shear_strength")}
+    finger = chain_module.resolve_finger("thesis-index")
     sources = {"tip_radius": r, "spacing": lam, "normal_load": f, "work_of_adhesion": 0.02,
                "loss_fraction": 0.55, "hydration": 97.0, "countersurface_modulus": 2e7,
-               "finger": res._sources["finger"],
-               "ridge_area_ratio": res._sources["finger"].ridge_area_ratio}
+               "finger": finger, "ridge_area_ratio": finger.ridge_area_ratio}
     values = {**stored, **sources}
-    levels = res._sources                   # what the levels computed, by name
+    kept = vars(res)                        # the fields its levels computed, kept
+    assert {"contact_ratio", "real_contact_area", "asperity_indentation",
+            "deformation_friction_coefficient", "friction_force"} <= set(kept)
+    options = (finger, chain_module._micro_law(finger), kw["shear_law"], False, False)
+    levels = chain_module._levels(options, r, lam, f, 0.02, 0.55, None, 97.0, 2e7)
+    compared = 0
     for name in RULES:
-        if name == "friction_coefficient":
-            continue                                     # stored (the levels' sum)
         want = resolve_derived(name, values, RULES)
-        np.testing.assert_array_equal(levels.get(name, getattr(res, name)), want,
-                                      err_msg=name)      # the same function, the same bits
-        if name in levels and hasattr(res, name):
-            np.testing.assert_array_equal(getattr(res, name), want, err_msg=name)
+        for got in (kept, levels):          # the same function, the same arguments, bits
+            if name in got:
+                np.testing.assert_array_equal(got[name], want, err_msg=name)
+                compared += 1
+    assert compared >= 22
     np.testing.assert_array_equal(res.friction_coefficient,
                                   values["adhesion_friction_coefficient"]
                                   + values["deformation_friction_coefficient"])

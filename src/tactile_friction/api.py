@@ -23,11 +23,15 @@ from .validity import evaluate_limits
 
 __all__ = ["predict", "predict_surface", "sandpaper_summits"]
 
+#: Argument types without a shape (skipped by :func:`_check_shapes` without asking numpy).
+_NO_SHAPE = (float, int, str, type(None))
+
+
 def _check_shapes(**named) -> None:
     """Refuse inputs whose shapes do not broadcast together, naming them (numpy's message
     names only argument positions)."""
     shapes = {k: np.shape(v) for k, v in named.items()
-              if v is not None and not isinstance(v, str) and np.shape(v) != ()}
+              if type(v) not in _NO_SHAPE and np.shape(v) != ()}
     try:
         np.broadcast_shapes(*shapes.values())
     except ValueError:

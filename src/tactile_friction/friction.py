@@ -10,6 +10,7 @@ passes through.
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -432,6 +433,11 @@ class EffectiveLoadFriction(ShearLaw):
         adhesive_load : array_like
             The load the contact spots carry with adhesion, N F_app,i [N], >= 0 (required).
         """
+        if (type(real_contact_area) is float and type(adhesive_load) is float
+                and type(normal_load) is float):                     # plain floats
+            if real_contact_area == 0.0:
+                return 0.0 if adhesive_load == 0.0 else math.inf
+            return self.adhesion_coefficient * adhesive_load / real_contact_area
         f_app = _needs_adhesive_load(self, adhesive_load)
         area = np.asarray(real_contact_area, dtype=float)
         shape = np.broadcast_shapes(area.shape, np.shape(normal_load), f_app.shape)

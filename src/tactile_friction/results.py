@@ -90,22 +90,25 @@ def resolve_derived(name: str, values, rules: dict):
 class _Known:
     """The values a result's derived fields are computed from: the instance's own attributes
     (stored fields, derived fields already read), then its ``_sources`` (the checked chain
-    inputs and the quantities the chain computed on the way). What is computed on the way is
-    added to ``_sources`` (in the shape it has); the field read is kept on the instance, in
-    the result's shape, by ``ResultMixin.__getattr__``."""
+    inputs and the quantities the chain computed on the way), which are never written. What
+    is computed on the way is kept in the instance's own scratch dict (in the shape it has);
+    the field read is kept on the instance, in the result's shape, by
+    ``ResultMixin.__getattr__``."""
 
-    __slots__ = ("own", "sources")
+    __slots__ = ("own", "sources", "scratch")
 
-    def __init__(self, own: dict, sources: dict):
-        self.own, self.sources = own, sources
+    def __init__(self, own: dict, sources: dict, scratch: dict):
+        self.own, self.sources, self.scratch = own, sources, scratch
 
     def __getitem__(self, name):
         if name in self.own:
             return self.own[name]
+        if name in self.scratch:
+            return self.scratch[name]
         return self.sources[name]
 
     def __setitem__(self, name, value):
-        self.sources[name] = value
+        self.scratch[name] = value
 
 
 def _jsonable(value):
@@ -151,13 +154,16 @@ class ResultMixin:
         if name not in rules:
             raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
         own = self.__dict__           # written directly: the dataclass may be frozen
-        sources = own.get("_sources")
-        if sources is None:
-            sources = own["_sources"] = {}
+        scratch = own.get("_scratch")
+        if scratch is None:
+            scratch = own["_scratch"] = {}
         with validated():       # from checked inputs and the chain's own results
-            value = resolve_derived(name, _Known(own, sources), rules)
+            value = resolve_derived(name, _Known(own, own.get("_sources") or {}, scratch),
+                                    rules)
         shape = np.shape(own.get("validity_flags"))
-        if np.shape(value) != shape:
+        if not shape:
+            value = np.float64(value)       # a numpy scalar, as the stored fields are
+        elif np.shape(value) != shape:
             value = np.broadcast_to(value, shape)
         own[name] = value
         return value
@@ -171,7 +177,9 @@ class ResultMixin:
         Parameters
         ----------
         known : dict
-            Derived fields (:func:`derived_field`) by name, each of the result's shape.
+            Derived fields (:func:`derived_field`) by name, each of the result's shape; and
+            ``_results_checked``: True when the chain made the result checks
+            (``validity.evaluate_results``) itself.
         **fields
             The ``__init__`` arguments.
         """
@@ -182,7 +190,9 @@ class ResultMixin:
 
     def __post_init__(self):
         flags = getattr(self, "validity_flags", None)
-        if flags is None or getattr(self, "_results_checked", False):
+        # a chain that made the result checks itself says so (with_known; once: a copy made
+        # by dataclasses.replace is checked again)
+        if flags is None or self.__dict__.pop("_results_checked", False):
             return
         fields = {name: getattr(self, name) for name in _checked_fields(type(self))}
         checked = evaluate_results(flags, **fields)

@@ -137,8 +137,9 @@ class validated:
     A model chain checks each of its inputs once (``validity.ChainInputs``) and then computes
     through the level functions, each of which checks its own arguments with
     :func:`check_array` when called on its own. Inside this context those checks are skipped:
-    ``check_array`` returns its argument as a float array (a ``numpy.float64`` for a scalar,
-    which computes as a 0-d array does, without its overhead) and raises nothing. The values
+    ``check_array`` returns its argument as a float array (a ``numpy.float64`` for a 0-d
+    array; a plain ``float`` as it is, so that a scalar chain computes in Python floats) and
+    raises nothing. The values
     a chain derives from checked inputs are in range by construction (positive loads, radii,
     areas); a NaN passes through as it does anyway. The state is a context variable: other
     threads and tasks are unaffected.
@@ -147,7 +148,7 @@ class validated:
     --------
     >>> with validated():
     ...     check_array(-1.0, "radius", "m")      # no check here: the caller vouches for it
-    np.float64(-1.0)
+    -1.0
     """
 
     __slots__ = ("_token",)
@@ -202,11 +203,13 @@ def check_array(x: Any, name: str, unit: str = "", *, minimum: float | None = 0.
     Notes
     -----
     Inside :class:`validated` the check is skipped (the input was checked at a chain's
-    boundary). Otherwise an array whose smallest and largest elements are finite and in range
-    is accepted after two reductions (no temporaries); anything else takes the element-wise
-    path that finds the offending element.
+    boundary), and a plain ``float`` is returned as it is. Otherwise an array whose smallest
+    and largest elements are finite and in range is accepted after two reductions (no
+    temporaries); anything else takes the element-wise path that finds the offending element.
     """
     if _VALIDATED.get():
+        if type(x) is float:        # a plain number stays one (a scalar chain computes
+            return x                # in Python floats: docs/performance.md)
         arr = np.asarray(x, dtype=float)
         return arr if arr.ndim else arr[()]
     arr = np.asarray(x, dtype=float)

@@ -44,6 +44,7 @@ non-finite results) and widened to int64 once.
 
 from __future__ import annotations
 
+import functools
 import math
 import operator
 from dataclasses import dataclass
@@ -309,6 +310,8 @@ def _non_finite_hits(inputs):
 
 
 def _shape(value) -> tuple:
+    if type(value) is float:
+        return ()
     return value.shape if isinstance(value, (np.ndarray, np.generic)) else np.shape(value)
 
 
@@ -336,8 +339,10 @@ def _combine(shape: tuple, hits: list) -> np.ndarray:
     bit 2^15, uint32 for the named non-finite inputs, uint64 for the named non-finite
     results) and widened to int64 once.
     """
-    if not shape:
-        return np.array(sum(bits for bits, where in hits if where), dtype=np.int64)
+    if not shape:       # OR, not a sum: several results may carry the same bit
+        return np.array(functools.reduce(operator.or_, (bits for bits, where in hits
+                                                        if where is True or where), 0),
+                        dtype=np.int64)
     if not hits:
         return np.zeros(shape, np.int64)
     high = max(bits for bits, _ in hits)
@@ -360,7 +365,7 @@ LIMIT_QUANTITIES = frozenset(
 
 
 def _violated(lim: Limit, quantities: dict):
-    """Where limit ``lim`` is violated: a bool for plain numbers, False for arrays no element
+    """Where limit ``lim`` is violated: a bool for plain numbers, None for arrays no element
     of which violates it (one reduction finds that), else a bool array."""
     q = quantities[lim.argument]
     if lim.comparison == "outside":
@@ -385,7 +390,7 @@ def _violated(lim: Limit, quantities: dict):
         # the extreme element (NaN ignored) tells whether any violates: one reduction
         extreme = (np.fmax if lim.comparison in (">", ">=") else np.fmin).reduce(q, axis=None)
         if not compare(extreme, bound):
-            return False
+            return None
     return compare(q, bound)
 
 
@@ -433,13 +438,14 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
         if lim.argument not in quantities or (lim.reference and lim.reference not in quantities):
             continue
         violated = _violated(lim, quantities)
+        if violated is None:    # arrays, nowhere violated: they still set the flags' shape
+            shapes.append(_shape(quantities[lim.argument]))
+            if lim.reference and lim.comparison != "outside":
+                shapes.append(_shape(quantities[lim.reference]))
+            continue
         if isinstance(violated, bool):
             if violated:
                 hits.append((lim.bit, True))
-            else:   # nowhere: the quantities still set the shape of the flags
-                shapes.append(_shape(quantities[lim.argument]))
-                if lim.reference and lim.comparison != "outside":
-                    shapes.append(_shape(quantities[lim.reference]))
             continue
         shapes.append(violated.shape)
         if violated.any():

@@ -8,6 +8,8 @@ let NaN through.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..units import InputError, check_array, validated
@@ -68,10 +70,16 @@ def apparent_load(normal_load, adhesion_force):
     adhesion_force : array_like
         Pull-off force F_adh from :func:`pull_off_force` [N], >= 0.
     """
+    if validated.active():      # checked by the caller: loads finite and above pull-off
+        f, fa = normal_load, adhesion_force
+        if type(f) is float and type(fa) is float:      # a scalar chain: plain floats
+            margin = f + fa
+            return f + 2.0 * fa + 2.0 * math.sqrt(fa * (margin if margin > 0.0 or
+                                                         margin != margin else 0.0))
+        f, fa = np.asarray(f, dtype=float), np.asarray(fa, dtype=float)
+        return f + 2.0 * fa + 2.0 * np.sqrt(fa * np.maximum(f + fa, 0.0))
     f = np.asarray(normal_load, dtype=float)
     fa = check_array(adhesion_force, "adhesion_force", "N", min_inclusive=True)
-    if validated.active():      # checked by the caller: loads finite and above pull-off
-        return f + 2.0 * fa + 2.0 * np.sqrt(fa * np.maximum(f + fa, 0.0))
     if np.any(np.isinf(f)):
         raise InputError("normal_load = inf is out of range: expected a finite load >= "
                          "-adhesion_force N")
@@ -157,10 +165,13 @@ def jkr_indentation_from_contact_radius(radius, contact_radius, normal_load, app
     r = check_array(radius, "radius", "m")
     a = check_array(contact_radius, "contact_radius", "m", min_inclusive=True)
     fapp = check_array(apparent_load, "apparent_load", "N", min_inclusive=True)
+    if type(fapp) is float and type(normal_load) is float:   # plain floats (validated)
+        ratio = 1.0 if fapp == 0.0 else normal_load / fapp
+        return a**2 / (3.0 * r) * (1.0 + 2.0 * ratio)
     f = np.asarray(normal_load, dtype=float)
     with np.errstate(invalid="ignore", divide="ignore"):
         ratio = f / fapp
-    if np.ndim(fapp) == 0 or np.fmin.reduce(fapp, axis=None) == 0:   # one reduction
+    if np.ndim(fapp) == 0 or (np.size(fapp) and np.fmin.reduce(fapp, axis=None) == 0):
         unloaded = fapp == 0
         if unloaded.any():
             ratio = np.where(unloaded, 1.0, ratio)

@@ -266,10 +266,9 @@ class FingerTextureResult(ResultMixin):
     shear_strength: np.ndarray = quantity_field("Pa", "tau used in the adhesion term")
     validity_flags: np.ndarray = quantity_field("1", "bit mask of validity.LIMITS")
     inputs: dict = None  # type: ignore[assignment]
-    #: the checked inputs (and quantities computed on the way) the derived fields follow from
+    #: the checked inputs (copies of the caller's arrays) and quantities computed on the way
+    #: that the derived fields follow from; never written after the chain
     _sources: dict = field(default=None, repr=False, compare=False)
-    #: True when the chain has already made the result checks (``evaluate_results``)
-    _results_checked: bool = field(default=False, repr=False, compare=False)
 
 
 #: The fields of :class:`FingerTextureResult` derived by :data:`RULES` when read.
@@ -434,13 +433,14 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         limits["hydration_range"] = HYDRATION_DATA_RANGE
     wanted = _wanted_fields(fields)
     if size < 2 * _BLOCK:
-        values = _levels(options, **per_point)
+        values = (_levels(options, **per_point) if shape else
+                  _scalar_levels(options, per_point))
         out = {k: values[k] for k in _STORED}
         flags = evaluate_limits(inputs=checked, **_limit_quantities(values, depth, h), **limits)
         checked_results = False
     else:
-        out, known, values, flags = _blocks(options, per_point, shape, size, depth, checked,
-                                            limits, wanted)
+        out, known, flags = _blocks(options, per_point, shape, size, depth, checked,
+                                    limits, wanted)
         checked_results = True      # in each block, on its fields (evaluate_results)
     if "shear_strength" not in out:                 # a constant tau: not stored per point
         out["shear_strength"] = tau_given
@@ -462,13 +462,62 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     # a small result keeps the derived fields its levels computed (nothing to derive again)
     if not checked_results:
         known = {k: values[k] for k in _DERIVED_FIELDS if k in values}
-    if shape:           # (a scalar result's values are all scalars)
+    if shape:
         known = {k: v if np.shape(v) == shape else np.broadcast_to(v, shape)
                  for k, v in known.items()}
         out = {k: v if np.shape(v) == shape else np.broadcast_to(v, shape)
                for k, v in out.items()}
-    return FingerTextureResult.with_known(known, **out, validity_flags=flags, inputs=inputs,
-                                          _sources=values, _results_checked=checked_results)
+    else:               # a scalar result's fields are numpy scalars, as those of arrays
+        known = {k: np.float64(v) for k, v in known.items()}
+        out = {k: np.float64(v) for k, v in out.items()}
+    given = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
+             "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
+             "hydration": hydration, "countersurface_modulus": countersurface_modulus}
+    known["_results_checked"] = checked_results
+    return FingerTextureResult.with_known(
+        known, **out, validity_flags=flags, inputs=inputs,
+        _sources=_derivation_sources(options, per_point, given))
+
+
+def _derivation_sources(options, per_point: dict, given: dict) -> dict:
+    """What the derived fields of a result follow from besides its stored fields (the
+    arguments of :data:`RULES` that are inputs or constants), under the names of ``RULES``.
+
+    An input that is the caller's array is copied: a caller changing its array later does
+    not change a field derived later.
+    """
+    fp, _micro, _law, applied, _at_contact = options
+    names = {"r": "tip_radius", "lam": "spacing", "f": "normal_load", "w": "work_of_adhesion",
+             "beta": "loss_fraction", "h": "hydration", "e_cs": "countersurface_modulus"}
+    sources = {"ridge_area_ratio": fp.ridge_area_ratio, "finger": fp}
+    if applied:
+        sources["deformation_load_ratio"] = 1.0             # Eq 3.9 as printed: F_def = F
+    for key, name in names.items():
+        value, original = per_point[key], given[name]
+        if (isinstance(value, np.ndarray) and isinstance(original, np.ndarray)
+                and np.may_share_memory(value, original)):
+            value = value.copy()
+        sources[name] = value
+    return sources
+
+
+def _scalar_levels(options, per_point: dict) -> dict:
+    """:func:`_levels` for scalar inputs, in Python floats: the same level functions, which
+    compute plain floats with Python's arithmetic (and ``math``) where numpy's functions on
+    0-d values would cost a microsecond each (``units.check_array`` inside ``validated``
+    passes a float through). The results agree with numpy's to an ulp per power (numpy's
+    vectorised ``power`` and libm's ``pow`` round differently in about 5% of cases).
+
+    Where a float operation fails (an overflow that numpy would give as inf, a division by
+    zero) the levels run again on numpy scalars, whose inf and NaN the flags then mark."""
+    plain = {k: v if v is None else float(v) for k, v in per_point.items()}
+    try:
+        values = _levels(options, **plain)
+    except (OverflowError, ZeroDivisionError):
+        return _levels(options, **per_point)
+    if type(values["friction_coefficient"]) is complex:     # not for inputs in range
+        return _levels(options, **per_point)
+    return values
 
 
 def _wanted_fields(fields) -> tuple:
@@ -513,10 +562,10 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
     Returns
     -------
     tuple
-        (stored fields by name, each of ``shape``; the derived fields written; the sources
-        of the others: the checked inputs; the int64 validity flags of ``shape``).
+        (stored fields by name, each of ``shape``; the derived fields written; the int64
+        validity flags of ``shape``).
     """
-    fp, _micro, law, applied, _at_contact = options
+    law = options[2]
     flat = {k: v if v is None or np.ndim(v) == 0 else
             np.ascontiguousarray(np.broadcast_to(v, shape)).reshape(-1)
             for k, v in per_point.items()}
@@ -545,16 +594,9 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
             here, friction_coefficient=values["friction_coefficient"],
             friction_force=values["friction_force"], contact_ratio=values["contact_ratio"],
             real_contact_area=values["real_contact_area"])
-    sources = {"ridge_area_ratio": fp.ridge_area_ratio, "finger": fp}
-    if applied:
-        sources["deformation_load_ratio"] = 1.0
-    sources.update({"tip_radius": per_point["r"], "spacing": per_point["lam"],
-                    "normal_load": per_point["f"], "work_of_adhesion": per_point["w"],
-                    "loss_fraction": per_point["beta"], "hydration": per_point["h"],
-                    "countersurface_modulus": per_point["e_cs"]})
     rows = {k: v.reshape(shape) for k, v in rows.items()}
     stored = {k: rows.pop(k) for k in fields if k in _STORED}
-    return stored, rows, sources, flags.reshape(shape)
+    return stored, rows, flags.reshape(shape)
 
 
 @functools.lru_cache(maxsize=64)
