@@ -7,14 +7,13 @@ as timings:
   second at 1e6 points, and at most 15 np.power-equivalents per point. How they are counted
   (the number printed): the chain's median time over the 1e6 points divided by the median
   time of one ``np.power(x, 0.4)`` over 1e6 float64 points, timed in the same run
-  (``test_power_baseline``). Every cost counts, not only the arithmetic: per point the chain
-  does 3 powers (Eq 3.2's F^(2/(3+alpha)) inside the ridge area, Paper C Eq 23's contact
-  radius, E_i = C_i a^gamma), 1 square root (Eq 2.25) and ~49 cheap float operations (an
-  in-cache multiply costs ~0.09 of a power), ~13 one-byte operations for the validity flags,
-  6 reductions for the input checks, and writes its 16 result arrays (8 bytes each per point,
-  to freshly mapped memory). In the processor's cache that arithmetic is ~9 powers' worth; the
-  rest of the measured ratio is writing the results to memory (16 fresh arrays cost about
-  12 np.power over the same points on this 2-core machine) and Python overhead per block;
+  (``test_power_baseline``). Every cost of the call counts: per point the levels do 2 powers
+  (Eq 3.2's F^(2/(3+alpha)), Paper C Eq 23's contact radius), 1 square root (Eq 2.25) and
+  about 40 cheap float operations, the validity limits and result checks on each block
+  (about 12 reductions and comparisons), and the result writes 4 rows (mu, A1, a_i,
+  N F_app,i) to fresh memory; its other fields are derived when read
+  (``results.derived_field``). The same run also reports the chain with every field read
+  (what ``to_dict`` of a large result costs), apart from the target;
 * a scalar ``api.predict`` with plain floats (tip_radius=5e-6, spacing=50e-6,
   normal_load=1.0): under 50 us, with its ratio to a plain-Python Hertz contact radius
   timed in the same run;

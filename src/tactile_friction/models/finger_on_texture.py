@@ -26,8 +26,10 @@ is not finite, which the flags then read without looking at the input again); th
 functions are called inside ``units.validated``, so that they do not check the inputs, or the
 values derived from them, again. Large inputs go through the levels in blocks of ``_BLOCK``
 points (each level function once per block, its intermediate arrays in the processor's
-cache), into one allocation for all the result fields; the flags are evaluated once, over
-all of them.
+cache), each block's validity limits and result checks made there; only the friction
+coefficient, A1, a_i and N F_app,i (and tau of a law) are written out, as rows of one
+allocation, and the other fields are derived when first read (:data:`RULES`, one step each;
+``fields=`` computes them with the levels instead). Scalar inputs compute in Python floats.
 
 Hydration and soft countersurfaces (docs/hydration.md): a Corneometer reading ``hydration``
 scales the stratum-corneum coefficient C_i by :func:`tactile_friction.skin.hydration.
