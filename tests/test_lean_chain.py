@@ -194,6 +194,27 @@ def test_scalar_limits_give_the_same_bits_as_arrays():
                                             | LIMITS["hydration_outside_data"].bit)
 
 
+def test_scalar_limits_equal_the_array_path_on_random_quantities():
+    rng = np.random.default_rng(17)
+    names = ("contact_ratio", "relative_indentation", "indentation_over_radius", "spacing",
+             "tip_radius", "asperity_indentation", "saddle_depth", "fingerpad_load",
+             "hydration")
+    for _ in range(400):
+        q = {k: float(rng.choice([rng.uniform(0, 2), rng.uniform(0, 1e-4), np.nan]))
+             for k in names if rng.random() < 0.8}
+        q["ridge_width"] = 2e-4
+        q["hydration_range"] = (34.0, 116.0)
+        if "hydration" in q:
+            q["hydration"] *= 100.0
+        inputs = {"tip_radius": float(rng.choice([5e-6, np.nan, np.inf]))}
+        fast = evaluate_limits(inputs=inputs, **q)                     # plain floats
+        arrays = evaluate_limits(inputs={k: np.array([v]) for k, v in inputs.items()},
+                                 **{k: v if type(v) is tuple else np.array([v])
+                                    for k, v in q.items()})
+        assert fast.shape == () and fast.dtype == np.int64
+        assert int(fast) == int(arrays[0]), q
+
+
 # -- blocks: the same results as one pass ------------------------------------------------------
 
 def _compare(big, parts, axis=0):

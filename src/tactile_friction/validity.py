@@ -427,16 +427,13 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
     numpy.ndarray
         int64 bit mask broadcast over the inputs and quantities (0-d for scalars).
     """
-    unknown = [name for name in quantities if name not in LIMIT_QUANTITIES]
-    if unknown:
-        raise TypeError(f"evaluate_limits got quantities no limit tests: "
-                        f"{', '.join(sorted(unknown))} "
-                        f"(known: {', '.join(sorted(LIMIT_QUANTITIES))})")
+    plan = _applicable(frozenset(quantities))
+    if all(isinstance(v, float) or type(v) is tuple for v in quantities.values()) and (
+            not inputs or all(isinstance(v, float) for v in inputs.values())):
+        return _scalar_limits(plan, inputs, quantities)
     shapes = [_shape(v) for v in inputs.values()] if inputs else []
     hits = list(_non_finite_hits(inputs)) if inputs else []
-    for lim in _TESTED:
-        if lim.argument not in quantities or (lim.reference and lim.reference not in quantities):
-            continue
+    for lim in plan:
         violated = _violated(lim, quantities)
         if violated is None:    # arrays, nowhere violated: they still set the flags' shape
             shapes.append(_shape(quantities[lim.argument]))
@@ -451,6 +448,41 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
         if violated.any():
             hits.append((lim.bit, violated))
     return _combine(broadcast_shape(shapes), hits)
+
+
+@functools.lru_cache(maxsize=64)
+def _applicable(names: frozenset) -> tuple:
+    """The limits of :data:`LIMITS` that apply to quantities of these names (their argument,
+    and their reference if they have one, among them), in table order; found once per set."""
+    unknown = [name for name in names if name not in LIMIT_QUANTITIES]
+    if unknown:
+        raise TypeError(f"evaluate_limits got quantities no limit tests: "
+                        f"{', '.join(sorted(unknown))} "
+                        f"(known: {', '.join(sorted(LIMIT_QUANTITIES))})")
+    return tuple(lim for lim in _TESTED if lim.argument in names
+                 and (not lim.reference or lim.reference in names))
+
+
+def _scalar_limits(plan: tuple, inputs, quantities: dict) -> np.ndarray:
+    """:func:`evaluate_limits` on plain numbers: each limit one comparison of floats (the
+    relations of :data:`COMPARISONS`; a comparison with NaN is False)."""
+    bits = 0
+    for lim in plan:
+        q = quantities[lim.argument]
+        if lim.comparison == "outside":
+            low, high = quantities[lim.reference]
+            hit = q < low or q > high
+        else:
+            ref = quantities[lim.reference] if lim.reference else None
+            bound = lim.value if ref is None else ref if lim.value == 1.0 else lim.value * ref
+            hit = _SCALAR_COMPARISONS[lim.comparison](q, bound)
+        if hit:
+            bits |= lim.bit
+    if inputs:
+        for bit, where in _non_finite_hits(inputs):
+            if where is True or where:
+                bits |= bit
+    return np.array(bits, dtype=np.int64)
 
 
 def _reduce_is_finite(arr: np.ndarray) -> bool:
