@@ -308,6 +308,35 @@ def test_fields_derived_later_follow_the_inputs_as_they_were_at_the_call():
         np.testing.assert_array_equal(getattr(small, key), value, err_msg=key)
 
 
+def test_buffers_and_tau_arrays_of_the_caller_are_not_followed_either():
+    import array
+
+    n = 2 * BLOCK + 3
+    values = np.linspace(2e-6, 2e-5, n)
+    buf = array.array("d", values.tolist())          # numpy reads it in place
+    res = finger_on_texture(buf, 50e-6, 1.0, shear_strength=2e6)
+    want = finger_on_texture(values, 50e-6, 1.0, shear_strength=2e6)
+    tau = np.full(30, 2e6)
+    small = finger_on_texture(np.full(30, 5e-6), 50e-6, 1.0, shear_strength=tau)
+    for i in range(n):
+        buf[i] = 1e-6
+    tau[:] = 1.0
+    np.testing.assert_array_equal(res.relative_indentation, want.relative_indentation)
+    np.testing.assert_array_equal(res.adhesion_force, want.adhesion_force)
+    np.testing.assert_array_equal(small.shear_strength, np.full(30, 2e6))
+
+
+def test_level_functions_called_on_their_own_keep_numpy_semantics():
+    from tactile_friction.bodies.finger import FINGER_PRESETS
+
+    finger = FINGER_PRESETS["thesis-index"]
+    assert isinstance(finger.apparent_contact_area(1.0), np.floating)
+    with np.errstate(invalid="ignore"):
+        assert np.isnan(finger.apparent_contact_area(-1.0))      # not a complex number
+    law = EffectiveLoadFriction(0.0)
+    assert np.isnan(law.evaluate(0.0, 1.0, adhesive_load=1.0))   # 0 / 0, as numpy gives
+
+
 def test_a_copy_by_replace_derives_on_its_own_and_is_checked_again():
     n = 2 * BLOCK + 3
     r, lam, f = np.full(n, 5e-6), np.full(n, 50e-6), np.linspace(0.5, 2.0, n)

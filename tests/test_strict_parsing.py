@@ -368,6 +368,15 @@ def test_any_text_is_read_or_refused_with_an_input_error(text, unit):
             assert str(exc).startswith(("--x = ", "--x start = ", "--x stop = "))
 
 
+@pytest.mark.parametrize("text", [",:\n0", ",0\n0", "0\n0:", "0,\n0", "0.\n0", "5\r\num"])
+def test_a_line_break_in_the_input_stays_out_of_the_one_line_message(text):
+    for reader in (as_si, parse_values, parse_list):
+        try:
+            reader(text, "--x", "m", minimum=None)
+        except InputError as exc:
+            assert "\n" not in str(exc) and "\r" not in str(exc), str(exc)
+
+
 # --- a long text is refused quickly (guards against a quadratic blow-up) -----------------------
 
 LONG = [

@@ -10,13 +10,12 @@ passes through.
 from __future__ import annotations
 
 import dataclasses
-import math
 from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
 
-from .units import InputError, as_si, check_array
+from .units import InputError, as_si, check_array, validated
 
 __all__ = [
     "AdhesivePressureShear", "ConstantShear", "EffectiveLoadFriction", "LawParameter",
@@ -434,9 +433,8 @@ class EffectiveLoadFriction(ShearLaw):
             The load the contact spots carry with adhesion, N F_app,i [N], >= 0 (required).
         """
         if (type(real_contact_area) is float and type(adhesive_load) is float
-                and type(normal_load) is float):                     # plain floats
-            if real_contact_area == 0.0:
-                return 0.0 if adhesive_load == 0.0 else math.inf
+                and type(normal_load) is float and real_contact_area != 0.0
+                and validated.active()):                   # plain floats in a chain
             return self.adhesion_coefficient * adhesive_load / real_contact_area
         f_app = _needs_adhesive_load(self, adhesive_load)
         area = np.asarray(real_contact_area, dtype=float)

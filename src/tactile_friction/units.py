@@ -83,7 +83,16 @@ __all__ = ["InputError", "as_si", "check_array", "format_range", "grid_shape", "
 
 
 class InputError(ValueError):
-    """An input that cannot be used: wrong unit, out of range, NaN, unknown name."""
+    r"""An input that cannot be used: wrong unit, out of range, NaN, unknown name.
+
+    Its message is one line (the conventions page): a line break that a quoted input brings
+    into a suggestion is written as ``\n``.
+    """
+
+    def __init__(self, message="", *args):
+        if isinstance(message, str) and ("\n" in message or "\r" in message):
+            message = message.replace("\r", "\\r").replace("\n", "\\n")
+        super().__init__(message, *args)
 
 
 @lru_cache(maxsize=1)

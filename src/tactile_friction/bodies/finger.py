@@ -18,7 +18,7 @@ import numpy as np
 
 from ..data import read_table
 from ..skin.powerlaw import PowerLaw
-from ..units import InputError, as_si, lookup
+from ..units import InputError, as_si, lookup, validated
 
 __all__ = ["FINGER_PRESETS", "Fingerpad", "finger_preset"]
 
@@ -121,8 +121,9 @@ class Fingerpad:
         countersurface_modulus : array_like, optional
             E/(1 - nu^2) of the countersurface [Pa], > 0; rigid when omitted.
         """
-        # a plain float stays one (a scalar chain); anything else as a float array
-        f = normal_load if type(normal_load) is float else np.asarray(normal_load, dtype=float)
+        # a plain float stays one in a chain (units.validated: F > 0 checked); else an array
+        f = (normal_load if type(normal_load) is float and validated.active()
+             else np.asarray(normal_load, dtype=float))
         if countersurface_modulus is None:
             return np.pi * self.area_constant**2 * f ** (2.0 / (3.0 + self.modulus_exponent))
         from ..contact.compliant import power_law_series_contact_radius

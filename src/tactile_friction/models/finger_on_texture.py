@@ -446,6 +446,8 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         checked_results = True      # in each block, on its fields (evaluate_results)
     if "shear_strength" not in out:                 # a constant tau: not stored per point
         out["shear_strength"] = tau_given
+    if law is None:     # the caller's tau array: the field keeps the values of the call
+        out["shear_strength"] = _own(out["shear_strength"], shear_strength)
 
     inputs = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
               "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
@@ -495,12 +497,18 @@ def _derivation_sources(options, per_point: dict, given: dict) -> dict:
     if applied:
         sources["deformation_load_ratio"] = 1.0             # Eq 3.9 as printed: F_def = F
     for key, name in names.items():
-        value, original = per_point[key], given[name]
-        if (isinstance(value, np.ndarray) and isinstance(original, np.ndarray)
-                and np.may_share_memory(value, original)):
-            value = value.copy()
-        sources[name] = value
+        sources[name] = _own(per_point[key], given[name])
     return sources
+
+
+def _own(value, original):
+    """``value`` (a checked input), copied if it shares memory with the caller's ``original``
+    (an array, or a buffer numpy reads in place)."""
+    if (isinstance(value, np.ndarray) and value.ndim and original is not None
+            and not isinstance(original, (str, float, int))
+            and np.may_share_memory(value, np.asarray(original))):
+        return value.copy()
+    return value
 
 
 def _scalar_levels(options, per_point: dict) -> dict:
@@ -515,7 +523,7 @@ def _scalar_levels(options, per_point: dict) -> dict:
     plain = {k: v if v is None else float(v) for k, v in per_point.items()}
     try:
         values = _levels(options, **plain)
-    except (OverflowError, ZeroDivisionError):
+    except (OverflowError, ZeroDivisionError, ValueError):
         return _levels(options, **per_point)
     if type(values["friction_coefficient"]) is complex:     # not for inputs in range
         return _levels(options, **per_point)
