@@ -12,13 +12,17 @@ ratios to baselines timed in the same run (never asserted as a timing):
 """
 
 import json
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 import tracemalloc
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
+import pytest
 
 import tactile_friction as tf
 from tactile_friction.models.finger_on_texture import finger_on_texture
@@ -169,6 +173,31 @@ def test_cli_sweep_ten_million_points(benchmark, throughput, tmp_path):
     f32 = _record(None, [_cli_sweep(tmp_path, workers, "--encoding", "float32")])
     throughput[f"tactile sweep of 10^7 points, --workers {workers} --encoding float32"] = {
         "points_per_second": 1e7 / f32["wall"], "target": _describe(f32)}
+
+
+def test_cli_sweep_ten_million_points_to_memory(benchmark, throughput):
+    """The same two commands writing to a memory-backed folder (``/dev/shm``): the command's
+    own scaling, the HDF5 writes included, without the disk device (on a shared machine the
+    0.74 GiB float64 file can stall on writeback, a CPU/wall of 0.8 with one worker)."""
+    shm = Path("/dev/shm")
+    if not shm.is_dir() or shutil.disk_usage(shm).free < 4 * 2**30:
+        pytest.skip("no memory-backed /dev/shm with 4 GiB free")
+    workers = max(2, available_workers())
+    folder = Path(tempfile.mkdtemp(prefix="tactile-bench-", dir=shm))
+    one, many = [], []
+    try:
+        def one_round():
+            one.append(_cli_sweep(folder, 1))
+            many.append(_cli_sweep(folder, workers))
+
+        benchmark.pedantic(one_round, rounds=2, iterations=1)
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+    base, best = _record(None, one), _record(None, many)
+    throughput[f"tactile sweep of 10^7 points to /dev/shm, --workers {workers}"] = {
+        "points_per_second": 1e7 / best["wall"], "ratio": base["wall"] / best["wall"],
+        "baseline": f"--workers 1 to /dev/shm ({_describe(base)})",
+        "target": f">= 1.6x (the write to memory, no disk): {_describe(best)}"}
 
 
 def _loop_over_fingers(draws, r, lam, f, m, fp):
