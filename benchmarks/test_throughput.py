@@ -60,16 +60,6 @@ def test_power_baseline(benchmark, finger_points, throughput):
         "points_per_second": N_FINGER / benchmark.stats.stats.median}
 
 
-def _median_seconds(fn, rounds: int = 5) -> float:
-    fn()
-    times = []
-    for _ in range(rounds):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return float(np.median(times))
-
-
 def test_finger_on_texture_chain(benchmark, finger_points, throughput):
     r, lam, f = finger_points
     res = benchmark(finger_on_texture, r, lam, f, shear_strength=2e6)
@@ -92,7 +82,7 @@ def test_finger_on_texture_chain(benchmark, finger_points, throughput):
         out = finger_on_texture(r, lam, f, shear_strength=2e6)
         return [getattr(out, k) for k in names]
 
-    seconds = _median_seconds(every_field)
+    seconds = _per_call(every_field, 1)      # median of 7 calls
     whole = {"points_per_second": N_FINGER / seconds,
              "target": "(reported: the derived fields computed too)"}
     if base:

@@ -132,6 +132,12 @@ def _checked_fields(cls) -> tuple[str, ...]:
     return tuple(name for name in RESULT_FIELDS if name in names)
 
 
+@functools.cache
+def _derived_fields(cls) -> frozenset:
+    """The :func:`derived_field` names of result class ``cls``."""
+    return frozenset(f.name for f in dataclasses.fields(cls) if f.metadata.get("derived"))
+
+
 class ResultMixin:
     """Shared behaviour: ``valid``, ``warnings``, ``units()`` and ``to_dict()``.
 
@@ -150,9 +156,9 @@ class ResultMixin:
 
     def __getattr__(self, name):
         # only reached for an attribute that is not set: a derived field not yet read
-        rules = type(self).DERIVED
-        if name not in rules:
+        if name not in _derived_fields(type(self)):
             raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        rules = type(self).DERIVED
         own = self.__dict__           # written directly: the dataclass may be frozen
         scratch = own.get("_scratch")
         if scratch is None:

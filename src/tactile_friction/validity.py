@@ -464,19 +464,11 @@ def _applicable(names: frozenset) -> tuple:
 
 
 def _scalar_limits(plan: tuple, inputs, quantities: dict) -> np.ndarray:
-    """:func:`evaluate_limits` on plain numbers: each limit one comparison of floats (the
-    relations of :data:`COMPARISONS`; a comparison with NaN is False)."""
+    """:func:`evaluate_limits` on plain numbers: each limit of ``plan`` one float comparison
+    (:func:`_violated`'s path for plain numbers), the bits OR-ed in a Python int."""
     bits = 0
     for lim in plan:
-        q = quantities[lim.argument]
-        if lim.comparison == "outside":
-            low, high = quantities[lim.reference]
-            hit = q < low or q > high
-        else:
-            ref = quantities[lim.reference] if lim.reference else None
-            bound = lim.value if ref is None else ref if lim.value == 1.0 else lim.value * ref
-            hit = _SCALAR_COMPARISONS[lim.comparison](q, bound)
-        if hit:
+        if _violated(lim, quantities):
             bits |= lim.bit
     if inputs:
         for bit, where in _non_finite_hits(inputs):

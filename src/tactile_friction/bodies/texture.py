@@ -5,9 +5,26 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..data import read_table
-from ..units import as_si, lookup
+from ..units import as_si, check_array, lookup
 
-__all__ = ["TEXTURE_PRESETS", "Texture", "texture_preset"]
+__all__ = ["TEXTURE_PRESETS", "Texture", "asperities_in_contact", "texture_preset"]
+
+
+def asperities_in_contact(contact_area, spacing):
+    r"""Number of asperities of a square texture within a contact area,
+    :math:`N = A/\lambda^2` [-]: Thesis Eq 3.6 / Paper C Eq 22 (the ridge area A1 of a
+    fingerpad), Paper C Eq 7 (the Hertz area of a ball).
+
+    Parameters
+    ----------
+    contact_area : array_like
+        The apparent area over the texture [m^2], >= 0.
+    spacing : array_like
+        Asperity spacing lambda [m], > 0.
+    """
+    area = check_array(contact_area, "contact_area", "m^2", min_inclusive=True)
+    lam = check_array(spacing, "spacing", "m")
+    return area / lam**2
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..bodies.texture import asperities_in_contact
 from ..contact.hertz import hertz_contact_radius
 from ..contact.hertz import reduced_modulus as combined_reduced_modulus
 from ..contact.jkr import apparent_load, jkr_indentation_from_contact_radius, pull_off_force
@@ -153,7 +154,7 @@ def ball_on_texture(tip_radius, spacing, normal_load=None, *, ball_radius=None,
         e = check_chain_input(reduced_modulus, "reduced_modulus", "Pa")
     a0 = hertz_contact_radius(r0, f, e)                          # Eq 4 (Eq 2.5)
     area0 = np.pi * a0**2
-    n = area0 / lam**2                                           # Eq 7
+    n = asperities_in_contact(area0, lam)                        # Eq 7
     f_i = f / n                                                  # Eq 8
     f_app_i = apparent_load(f_i, pull_off_force(r, w))           # Eq 9, 11
     a_i = hertz_contact_radius(r, f_app_i, e)                    # Eq 12: Hertz under F_app

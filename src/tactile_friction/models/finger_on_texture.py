@@ -69,6 +69,7 @@ import numpy as np
 
 from ..bodies.finger import Fingerpad
 from ..bodies.finger_file import resolve_finger
+from ..bodies.texture import asperities_in_contact
 from ..contact.compliant import power_law_series_contact_radius, power_law_series_modulus
 from ..contact.jkr import apparent_load, jkr_indentation_from_contact_radius, pull_off_force
 from ..friction import ShearLaw, adhesion_friction_force, deformation_friction_force
@@ -154,22 +155,6 @@ def relative_indentation_closed_form(tip_radius, spacing, apparent_load_total,
             * (3.0 / (4.0 * np.asarray(micro_coefficient))) ** (1 / k)
             * r ** (-(2 + g) / k) * lam ** (2 / k)
             * (np.asarray(apparent_load_total) / np.asarray(apparent_contact_area)) ** (1 / k))
-
-
-def asperities_in_contact(ridge_contact_area, spacing):
-    r"""Number of asperities in contact on a square texture, :math:`N = A_1/\lambda^2`
-    (Eq 3.6, Paper C Eq 22) [-].
-
-    Parameters
-    ----------
-    ridge_contact_area : array_like
-        A1 [m^2], >= 0.
-    spacing : array_like
-        lambda [m], > 0.
-    """
-    a1 = check_array(ridge_contact_area, "ridge_contact_area", "m^2", min_inclusive=True)
-    lam = check_array(spacing, "spacing", "m")
-    return a1 / lam**2
 
 
 def _spots_area(asperities, contact_radius):
@@ -548,13 +533,10 @@ def _wanted_fields(fields) -> tuple:
 def _limit_quantities(values: dict, depth, hydration) -> dict:
     """The quantities of ``values`` (the levels' results, or a block of them) that the
     validity limits test (``validity.evaluate_limits``)."""
-    get = functools.partial(resolve_derived, values=values, rules=RULES)
-    q = {"contact_ratio": get("contact_ratio"),
-         "relative_indentation": get("relative_indentation"),
-         "indentation_over_radius": get("indentation_over_radius"),
-         "spacing": values["spacing"], "tip_radius": values["tip_radius"],
-         "asperity_indentation": get("asperity_indentation"), "saddle_depth": depth,
-         "fingerpad_load": values["normal_load"]}
+    q = {k: values[k] for k in ("contact_ratio", "relative_indentation",
+                                "indentation_over_radius", "spacing", "tip_radius",
+                                "asperity_indentation")}
+    q.update(saddle_depth=depth, fingerpad_load=values["normal_load"])
     if hydration is not None:
         q["hydration"] = hydration
     return q
