@@ -392,7 +392,7 @@ def test_a_small_result_keeps_what_its_levels_computed_and_agrees_with_the_rules
     kept = vars(res)                        # the fields its levels computed, kept
     assert {"contact_ratio", "real_contact_area", "asperity_indentation",
             "deformation_friction_coefficient", "friction_force"} <= set(kept)
-    options = (finger, chain_module._micro_law(finger), kw["shear_law"], False, False)
+    options = (finger, finger.micro_law, kw["shear_law"], False, False)
     levels = chain_module._levels(options, r, lam, f, 0.02, 0.55, None, 97.0, 2e7)
     compared = 0
     for name in RULES:
@@ -482,3 +482,21 @@ def test_a_law_by_name_is_resolved_or_refused():
 
     with pytest.raises(InputError, match="intrinsic_shear_strength"):
         prediction_band(5e-6, 50e-6, 1.0, samples=20, seed=1, shear_law="pressure")
+
+
+def test_a_fingerpad_computes_its_constants_once_and_a_replaced_one_anew():
+    """Fingerpad's derived constants (K0 of Eq 3.3, C0, alpha, 2 a1 eta, its power laws) are
+    computed once per object; a changed copy computes its own."""
+    from tactile_friction.bodies.finger import Fingerpad, finger_preset
+
+    fp = finger_preset("thesis-index")
+    first = (fp.area_constant, fp.macro_coefficient, fp.ridge_area_ratio)
+    assert fp.micro_law is fp.micro_law
+    alpha = 2.0 / fp.area_exponent - 3.0
+    c0 = fp.modulus_at_1N / np.cbrt(0.75 * fp.radius / fp.modulus_at_1N) ** alpha
+    assert first[1] == pytest.approx(c0, rel=1e-14)
+    assert first[0] == pytest.approx((0.75 * fp.radius / c0) ** (1 / (3 + alpha)), rel=1e-14)
+    bigger = dataclasses.replace(fp, radius=2 * fp.radius)
+    fresh = Fingerpad(**{f.name: getattr(bigger, f.name) for f in dataclasses.fields(Fingerpad)})
+    assert bigger.area_constant == fresh.area_constant != first[0]
+    assert (fp.area_constant, fp.macro_coefficient, fp.ridge_area_ratio) == first

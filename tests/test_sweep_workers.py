@@ -3,6 +3,7 @@ and Monte Carlo sample sets evaluated in one vectorised call (issue: sweep throu
 
 import json
 import math
+import os
 import tracemalloc
 from dataclasses import replace
 
@@ -244,3 +245,22 @@ def test_draws_over_many_points_match_the_loop():
         mu = variability.friction_coefficient_draws(draws, r, 50e-6, 1.0, finger=fp, **kw)
         ref = loop_over_draws(draws, r, 50e-6, 1.0, finger=fp, **dict(kw))
         np.testing.assert_allclose(mu, ref, rtol=1e-13)
+
+
+def test_reuse_freed_memory_sets_glibc_and_numpy_in_its_process():
+    """``reuse_freed_memory`` (which ``tactile sweep`` calls) sets glibc's mallopt thresholds
+    and turns numpy's huge-page advice off, in the process that calls it; run in a child so
+    that this test process keeps its settings."""
+    import subprocess
+    import sys
+
+    code = ("import json, numpy as np; from tactile_friction.sweep import reuse_freed_memory;"
+            "a = reuse_freed_memory(); "
+            "print(json.dumps([a, bool(np._core.multiarray._set_madvise_hugepage(True))]))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, env={**os.environ, "NUMPY_MADVISE_HUGEPAGE": "1"})
+    applied, after = json.loads(out.stdout)
+    assert applied["numpy_hugepage"] is True        # the advice before: on (as set here)
+    assert after is False                           # off once set
+    if sys.platform.startswith("linux") and os.confstr("CS_GNU_LIBC_VERSION"):
+        assert applied["mallopt"] is True

@@ -233,3 +233,53 @@ def test_no_valid_prediction_is_absurd_at_any_load(load):
     if res.valid:
         assert math.isfinite(res.friction_coefficient) and res.friction_coefficient <= 5
         assert res.contact_ratio < 1
+
+
+# -- the extremes tell: one maximum and one minimum per field (issue 13) ----------------------
+@pytest.mark.parametrize("seed", range(6))
+def test_result_checks_match_their_element_wise_definition(seed):
+    """The checks find violations from each field's largest and smallest elements; the flags
+    equal the definition computed element by element on random fields with NaN, +-inf and
+    values beyond the limits."""
+    rng = np.random.default_rng(seed)
+    n = 300
+    mu = rng.uniform(0.0, 6.0, n)
+    ratio = rng.uniform(0.0, 1.2, n)
+    for field in (mu, ratio):
+        picks = rng.choice(n, 12, replace=False)
+        field[picks[:4]] = np.nan
+        field[picks[4:8]] = np.inf
+        field[picks[8:]] = -np.inf
+    if seed % 2:                        # a clean field: only the limits
+        mu = np.clip(np.nan_to_num(mu, nan=1.0, posinf=1.0, neginf=1.0), 0.0, 4.0)
+    flags = evaluate_results(np.zeros(n, np.int64), friction_coefficient=mu,
+                             contact_ratio=ratio)
+    expected = np.zeros(n, np.int64)
+    for name, field in (("friction_coefficient", mu), ("contact_ratio", ratio)):
+        bad = ~np.isfinite(field)
+        expected[bad] |= NOT_FINITE | _named(name)
+    with np.errstate(invalid="ignore"):
+        expected[np.isfinite(mu) & (mu > MEASURED_FRICTION_LIMIT)] |= MU_HIGH
+        expected[np.isfinite(ratio) & (ratio >= 1.0)] |= RATIO
+    assert np.array_equal(flags, expected)
+
+
+def test_add_limits_ors_the_bits_in_place_as_evaluate_limits_gives_them():
+    from tactile_friction.validity import add_limits
+
+    rng = np.random.default_rng(3)
+    q = {"relative_indentation": rng.uniform(0.0, 1.3, 50),
+         "indentation_over_radius": rng.uniform(0.0, 0.03, 50),
+         "spacing": rng.uniform(1e-6, 1e-4, 50), "tip_radius": rng.uniform(1e-6, 5e-5, 50)}
+    start = rng.integers(0, 4, 50).astype(np.int64) << 20     # bits already set stay
+    flags = start.copy()
+    assert add_limits(flags, **q) is flags
+    assert np.array_equal(flags, start | evaluate_limits(**q))
+    assert np.count_nonzero(flags != start) > 10            # the random values violate some
+    clean = np.zeros(50, np.int64)
+    add_limits(clean, relative_indentation=np.full(50, 0.1))
+    assert not clean.any()
+    with pytest.raises(TypeError, match="int64"):
+        add_limits(np.zeros(50), **q)
+    with pytest.raises(ValueError, match="shape"):
+        add_limits(np.zeros(3, np.int64), relative_indentation=np.full(50, 0.1))

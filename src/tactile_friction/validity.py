@@ -54,7 +54,7 @@ import numpy as np
 from .units import _in_range, check_array
 
 __all__ = ["CHAIN_INPUTS", "COMPARISONS", "ChainInputs", "LIMITS", "LIMIT_QUANTITIES", "Limit",
-           "MEASURED_FRICTION_LIMIT", "RESULT_FIELDS", "broadcast_shape",
+           "MEASURED_FRICTION_LIMIT", "RESULT_FIELDS", "add_limits", "broadcast_shape",
            "check_chain_input", "describe", "evaluate_limits", "evaluate_results", "flag",
            "flag_non_finite", "is_valid"]
 
@@ -385,13 +385,13 @@ def _violated(lim: Limit, quantities: dict):
             return False                # a comparison with NaN is False (unknown: no flag)
         ref = np.asarray(ref, dtype=float)
         bound = ref if lim.value == 1.0 else lim.value * ref
-    compare = COMPARISONS[lim.comparison]
-    if np.ndim(bound) == 0 and q.ndim and q.size:
-        # the extreme element (NaN ignored) tells whether any violates: one reduction
+    if q.ndim and q.size and (type(bound) is float or np.ndim(bound) == 0):
+        # the extreme element (NaN ignored) tells whether any violates: one reduction, its
+        # comparison with the bound in Python floats
         extreme = (np.fmax if lim.comparison in (">", ">=") else np.fmin).reduce(q, axis=None)
-        if not compare(extreme, bound):
+        if not _SCALAR_COMPARISONS[lim.comparison](float(extreme), float(bound)):
             return None
-    return compare(q, bound)
+    return COMPARISONS[lim.comparison](q, bound)
 
 
 def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
@@ -431,6 +431,41 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
     if all(isinstance(v, float) or type(v) is tuple for v in quantities.values()) and (
             not inputs or all(isinstance(v, float) for v in inputs.values())):
         return _scalar_limits(plan, inputs, quantities)
+    return _combine(*_limit_hits(plan, inputs, quantities))
+
+
+def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
+    """``flags |= evaluate_limits(inputs, **quantities)``, in place: the bits of the limits
+    violated are OR-ed into ``flags`` (nothing is written where none is, and no mask of zeros
+    is made: a model chain adds the limits of each block of its points to its flags so).
+
+    Parameters
+    ----------
+    flags : numpy.ndarray
+        A writable int64 bit mask of the broadcast shape of the inputs and quantities.
+    inputs, **quantities
+        As for :func:`evaluate_limits`.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``flags``.
+    """
+    if not (isinstance(flags, np.ndarray) and flags.dtype == np.int64):
+        raise TypeError(f"add_limits: flags must be an int64 numpy array, got "
+                        f"{type(flags).__name__}")
+    shape, hits = _limit_hits(_applicable(frozenset(quantities)), inputs, quantities)
+    if hits:
+        flags |= _combine(shape, hits)
+    elif np.broadcast_shapes(shape, flags.shape) != flags.shape:   # as |= would refuse
+        raise ValueError(f"add_limits: flags of shape {flags.shape} cannot hold the limits "
+                         f"of shape {shape}")
+    return flags
+
+
+def _limit_hits(plan: tuple, inputs, quantities: dict) -> tuple:
+    """(broadcast shape, [(bits, where), ...]) of the limits of ``plan`` that ``quantities``
+    violate and of the non-finite ``inputs`` (arrays; ``where`` a bool mask or True)."""
     shapes = [_shape(v) for v in inputs.values()] if inputs else []
     hits = list(_non_finite_hits(inputs)) if inputs else []
     for lim in plan:
@@ -447,7 +482,7 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
         shapes.append(violated.shape)
         if violated.any():
             hits.append((lim.bit, violated))
-    return _combine(broadcast_shape(shapes), hits)
+    return broadcast_shape(shapes), hits
 
 
 @functools.lru_cache(maxsize=64)
@@ -477,14 +512,6 @@ def _scalar_limits(plan: tuple, inputs, quantities: dict) -> np.ndarray:
     return np.array(bits, dtype=np.int64)
 
 
-def _reduce_is_finite(arr: np.ndarray) -> bool:
-    """True if every element of ``arr`` is finite, by one reduction (no boolean temporary):
-    a finite sum means no NaN or infinity (a sum that overflows says nothing, and the
-    elements are then looked at one by one)."""
-    with np.errstate(over="ignore", invalid="ignore"):
-        return math.isfinite(np.add.reduce(arr, axis=None))
-
-
 def _result_hits(name: str, value, input_not_finite):
     """(bits, where) of every result check that ``value`` (result field ``name``) violates."""
     if isinstance(value, (float, np.floating)) or np.ndim(value) == 0:
@@ -504,8 +531,12 @@ def _result_hits(name: str, value, input_not_finite):
         np.asarray(value, dtype=float)
     if not arr.size:
         return
+    # the largest and smallest elements: both finite means every element is (a NaN makes
+    # them NaN), and they tell whether any element violates a limit
+    high = float(np.maximum.reduce(arr, axis=None))
+    low = float(np.minimum.reduce(arr, axis=None))
     finite = None           # None: every element finite
-    if not _reduce_is_finite(arr):
+    if not (-math.inf < low and high < math.inf):
         finite = np.isfinite(arr)
         bad = ~finite
         inputs_bad = input_not_finite()
@@ -516,8 +547,8 @@ def _result_hits(name: str, value, input_not_finite):
     for lim in _RESULT_LIMITS[name]:
         compare = COMPARISONS[lim.comparison]
         if finite is None:
-            extreme = arr.max() if lim.comparison in (">", ">=") else arr.min()
-            if not compare(extreme, lim.value):
+            extreme = high if lim.comparison in (">", ">=") else low
+            if not _SCALAR_COMPARISONS[lim.comparison](extreme, lim.value):
                 continue                        # the extreme is inside: no element violates
             violated = compare(arr, lim.value)
         else:

@@ -13,6 +13,7 @@ E = E(1 N) is :math:`a_0 = (3R_0/(4E_{1N}))^{1/3}` (5.60 mm, A0 = 98.5 mm^2) and
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -71,38 +72,38 @@ class Fingerpad:
                              f" {2 * self.ridge_half_width * self.ridge_density:g}: expected <= 1")
 
     # -- macro scale, Eq 3.1-3.3 -------------------------------------------------------------
-    @property
+    @cached_property
     def modulus_exponent(self) -> float:
         """alpha = 2/n - 3 from the area exponent (Eq 3.2) [-]."""
         return 2.0 / self.area_exponent - 3.0
 
-    @property
+    @cached_property
     def contact_radius_at_1N(self) -> float:
         """Hertz radius at 1 N with E = E(1 N): (3 R0 / (4 E_1N))^(1/3) [m]."""
         return float(np.cbrt(0.75 * self.radius * 1.0 / self.modulus_at_1N))
 
-    @property
+    @cached_property
     def macro_coefficient(self) -> float:
         """C0 of E*_0 = C0 a0^alpha (Eq 3.1), derived from E(1 N) [Pa m^-alpha]."""
         return self.modulus_at_1N / self.contact_radius_at_1N ** self.modulus_exponent
 
-    @property
+    @cached_property
     def macro_law(self) -> PowerLaw:
         """The macro power law of Eq 3.1."""
         return PowerLaw(self.macro_coefficient, self.modulus_exponent, source=self.source)
 
-    @property
+    @cached_property
     def area_constant(self) -> float:
         """K0 of Eq 3.3 [m N^(-1/(3+alpha))]."""
         return float((0.75 * self.radius / self.macro_coefficient)
                      ** (1.0 / (3.0 + self.modulus_exponent)))
 
-    @property
+    @cached_property
     def ridge_area_ratio(self) -> float:
         """A1/A0 = 2 a1 eta (Eq 3.5 over Eq 3.2) [-]; 0.59 for the thesis finger."""
         return 2.0 * self.ridge_half_width * self.ridge_density
 
-    @property
+    @cached_property
     def micro_law(self) -> PowerLaw:
         """Stratum-corneum power law E = C_i a^gamma (Paper C Sec 3.4)."""
         return PowerLaw(self.micro_coefficient, self.micro_exponent, source=self.source)

@@ -508,12 +508,13 @@ def run_sweep(args) -> int:
         The parsed arguments, with ``argv`` (the command line after ``tactile``).
     """
     from ..fileio import atomic_path
-    from ..sweep import write_sweep
+    from ..sweep import reuse_freed_memory, write_sweep
     from .surface import summits_from_args
 
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers = {args.workers}: expected an integer >= 1 (default: the "
                          "cores available)")
+    reuse_freed_memory()    # this process is the command's: its blocks reuse freed memory
     surface = summits_from_args(args)
     axes, fixed = _sweep_axes(args, surface=surface is not None)
     skins = [s.strip() for s in (args.skin or "").split(",") if s.strip()]

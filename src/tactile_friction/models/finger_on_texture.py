@@ -60,7 +60,6 @@ option ``deformation_load="apparent"`` multiplies by the total apparent load ins
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 import operator
 from dataclasses import dataclass, field
@@ -76,7 +75,7 @@ from ..friction import ShearLaw, adhesion_friction_force, deformation_friction_f
 from ..results import ResultMixin, derived_field, quantity_field, resolve_derived
 from ..skin.hydration import HYDRATION_DATA_RANGE, micro_modulus_factor
 from ..units import InputError, check_array, validated
-from ..validity import ChainInputs, broadcast_shape, evaluate_limits, evaluate_results
+from ..validity import ChainInputs, add_limits, broadcast_shape, evaluate_limits, evaluate_results
 
 __all__ = ["DEFAULT_LOSS_FRACTION", "DEFAULT_WORK_OF_ADHESION", "FingerTextureResult",
            "contact_ratio_closed_form", "finger_on_texture", "fingerpad_inputs",
@@ -173,7 +172,7 @@ def _micro_coefficient(finger: Fingerpad, hydration):
 def _asperity_modulus(contact_radius, finger: Fingerpad, hydration, countersurface_modulus):
     """E* at a_i: C_i a_i^gamma, in series with the countersurface (Eq 2.7) [Pa]."""
     if hydration is None and countersurface_modulus is None:
-        return _micro_law(finger).modulus(contact_radius)
+        return finger.micro_law.modulus(contact_radius)
     e_ser = np.inf if countersurface_modulus is None else countersurface_modulus
     return power_law_series_modulus(contact_radius, _micro_coefficient(finger, hydration),
                                     finger.micro_exponent, e_ser)
@@ -410,7 +409,7 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
 
     per_point = {"r": r, "lam": lam, "f": f, "w": w, "beta": beta, "tau": tau_given, "h": h,
                  "e_cs": e_cs}
-    options = (fp, _micro_law(fp), law, deformation_load == "applied",
+    options = (fp, fp.micro_law, law, deformation_load == "applied",
                shear_strength_at == "contact")
     shape = broadcast_shape([() if isinstance(depth, float) else np.shape(depth)]
                             + [v.shape for v in per_point.values() if v is not None])
@@ -532,8 +531,10 @@ def _wanted_fields(fields) -> tuple:
 
 def _limit_quantities(values: dict, depth, hydration) -> dict:
     """The quantities of ``values`` (the levels' results, or a block of them) that the
-    validity limits test (``validity.evaluate_limits``)."""
-    q = {k: values[k] for k in ("contact_ratio", "relative_indentation",
+    validity limits test (``validity.evaluate_limits``). The contact ratio's limit (< 1) is
+    a result check too (``validity.evaluate_results``, which every result gets), so it is
+    tested there, once."""
+    q = {k: values[k] for k in ("relative_indentation",
                                 "indentation_over_radius", "spacing", "tip_radius",
                                 "asperity_indentation")}
     q.update(saddle_depth=depth, fingerpad_load=values["normal_load"])
@@ -581,22 +582,16 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
                 row[block] = values[k] if k in values else resolve_derived(k, values, RULES)
         q = _limit_quantities(values, depth if np.ndim(depth) == 0 else depth[block],
                               part["h"])
-        here = flags[block] | evaluate_limits(**q, **limits)
-        flags[block] = evaluate_results(
+        here = add_limits(flags[block], **q, **limits)      # in place, where violated
+        checked = evaluate_results(
             here, friction_coefficient=values["friction_coefficient"],
             friction_force=values["friction_force"], contact_ratio=values["contact_ratio"],
             real_contact_area=values["real_contact_area"])
+        if checked is not here:
+            flags[block] = checked
     rows = {k: v.reshape(shape) for k, v in rows.items()}
     stored = {k: rows.pop(k) for k in fields if k in _STORED}
     return stored, rows, flags.reshape(shape)
-
-
-@functools.lru_cache(maxsize=64)
-def _micro_law(fp: Fingerpad):
-    """The finger's stratum-corneum law E = C_i a^gamma (``Fingerpad.micro_law``), made once
-    per finger (C_i and gamma were checked when the Fingerpad was)."""
-    with validated():
-        return fp.micro_law
 
 
 #: Points computed together when the inputs are large: a block's intermediate arrays stay in
