@@ -500,3 +500,25 @@ def test_a_fingerpad_computes_its_constants_once_and_a_replaced_one_anew():
     fresh = Fingerpad(**{f.name: getattr(bigger, f.name) for f in dataclasses.fields(Fingerpad)})
     assert bigger.area_constant == fresh.area_constant != first[0]
     assert (fp.area_constant, fp.macro_coefficient, fp.ridge_area_ratio) == first
+
+
+def test_inputs_copied_block_by_block_and_broadcast_ones_are_not_followed():
+    """Full-shape inputs of a large call are copied into the result's allocation block by
+    block; broadcast ones (a column against a row) are copied whole; neither is followed."""
+    n = 2 * BLOCK + 5
+    r, lam, f = _points(n, seed=9)
+    w = np.linspace(0.0, 0.05, n)
+    h = np.linspace(40.0, 110.0, n)
+    column = np.linspace(2e-6, 2e-5, 300)[:, None]      # 300 x 200 points: broadcast
+    row = np.linspace(40e-6, 250e-6, 200)[None, :]
+    big = finger_on_texture(r, lam, f, work_of_adhesion=w, hydration=h, shear_strength=2e6)
+    grid = finger_on_texture(column, row, 1.0, shear_strength=2e6)
+    want_big = finger_on_texture(r.copy(), lam.copy(), f.copy(), work_of_adhesion=w.copy(),
+                                 hydration=h.copy(), shear_strength=2e6)
+    want_grid = finger_on_texture(column.copy(), row.copy(), 1.0, shear_strength=2e6)
+    for a in (r, lam, f, w, h, column, row):
+        a[...] = a[..., :1]                              # the caller overwrites them
+    for res, want in ((big, want_big), (grid, want_grid)):
+        for key, value in _fields(want).items():
+            np.testing.assert_array_equal(getattr(res, key), value, err_msg=key)
+    assert big._sources["tip_radius"].base is big.friction_coefficient.base   # one allocation

@@ -90,7 +90,8 @@ class Fingerpad:
     @cached_property
     def macro_law(self) -> PowerLaw:
         """The macro power law of Eq 3.1."""
-        return PowerLaw(self.macro_coefficient, self.modulus_exponent, source=self.source)
+        with validated():       # made once, from the checked fields
+            return PowerLaw(self.macro_coefficient, self.modulus_exponent, source=self.source)
 
     @cached_property
     def area_constant(self) -> float:
@@ -106,7 +107,8 @@ class Fingerpad:
     @cached_property
     def micro_law(self) -> PowerLaw:
         """Stratum-corneum power law E = C_i a^gamma (Paper C Sec 3.4)."""
-        return PowerLaw(self.micro_coefficient, self.micro_exponent, source=self.source)
+        with validated():       # made once, from the checked fields (C_i > 0, |gamma| <= 3)
+            return PowerLaw(self.micro_coefficient, self.micro_exponent, source=self.source)
 
     def apparent_contact_area(self, normal_load, countersurface_modulus=None):
         r"""A0 = pi K0^2 F^(2/(3+alpha)), Eq 3.2 (K0 of Eq 3.3) [m^2].

@@ -418,6 +418,10 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     if h is not None:
         limits["hydration_range"] = HYDRATION_DATA_RANGE
     wanted = _wanted_fields(fields)
+    given = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
+             "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
+             "hydration": hydration, "countersurface_modulus": countersurface_modulus}
+    copies = {}
     if size < 2 * _BLOCK:
         values = (_levels(options, **per_point) if shape else
                   _scalar_levels(options, per_point))
@@ -425,8 +429,8 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         flags = evaluate_limits(inputs=checked, **_limit_quantities(values, depth, h), **limits)
         checked_results = False
     else:
-        out, known, flags = _blocks(options, per_point, shape, size, depth, checked,
-                                    limits, wanted)
+        out, known, flags, copies = _blocks(options, per_point, shape, size, depth, checked,
+                                            limits, wanted, given)
         checked_results = True      # in each block, on its fields (evaluate_results)
     if "shear_strength" not in out:                 # a constant tau: not stored per point
         out["shear_strength"] = tau_given
@@ -458,41 +462,47 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     else:               # a scalar result's fields are numpy scalars, as those of arrays
         known = {k: np.float64(v) for k, v in known.items()}
         out = {k: np.float64(v) for k, v in out.items()}
-    given = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
-             "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
-             "hydration": hydration, "countersurface_modulus": countersurface_modulus}
     known["_results_checked"] = checked_results
     return FingerTextureResult.with_known(
         known, **out, validity_flags=flags, inputs=inputs,
-        _sources=_derivation_sources(options, per_point, given))
+        _sources=_derivation_sources(options, per_point, given, copies))
 
 
-def _derivation_sources(options, per_point: dict, given: dict) -> dict:
+#: The per-point inputs of :func:`_levels` by the names of :data:`RULES`.
+_INPUT_NAMES = {"r": "tip_radius", "lam": "spacing", "f": "normal_load",
+                "w": "work_of_adhesion", "beta": "loss_fraction", "h": "hydration",
+                "e_cs": "countersurface_modulus"}
+
+
+def _derivation_sources(options, per_point: dict, given: dict, copies: dict) -> dict:
     """What the derived fields of a result follow from besides its stored fields (the
     arguments of :data:`RULES` that are inputs or constants), under the names of ``RULES``.
 
-    An input that is the caller's array is copied: a caller changing its array later does
-    not change a field derived later.
+    An input that is the caller's array is copied (``copies``: those :func:`_blocks` copied
+    block by block; the others here): a caller changing its array later does not change a
+    field derived later.
     """
     fp, _micro, _law, applied, _at_contact = options
-    names = {"r": "tip_radius", "lam": "spacing", "f": "normal_load", "w": "work_of_adhesion",
-             "beta": "loss_fraction", "h": "hydration", "e_cs": "countersurface_modulus"}
     sources = {"ridge_area_ratio": fp.ridge_area_ratio, "finger": fp}
     if applied:
         sources["deformation_load_ratio"] = 1.0             # Eq 3.9 as printed: F_def = F
-    for key, name in names.items():
-        sources[name] = _own(per_point[key], given[name])
+    for key, name in _INPUT_NAMES.items():
+        sources[name] = copies[name] if name in copies else _own(per_point[key], given[name])
     return sources
+
+
+def _shares(value, original) -> bool:
+    """True if ``value`` (a checked input) is an array that shares memory with the
+    caller's ``original`` (an array, or a buffer numpy reads in place)."""
+    return (isinstance(value, np.ndarray) and value.ndim > 0 and original is not None
+            and not isinstance(original, (str, float, int))
+            and np.may_share_memory(value, np.asarray(original)))
 
 
 def _own(value, original):
     """``value`` (a checked input), copied if it shares memory with the caller's ``original``
-    (an array, or a buffer numpy reads in place)."""
-    if (isinstance(value, np.ndarray) and value.ndim and original is not None
-            and not isinstance(original, (str, float, int))
-            and np.may_share_memory(value, np.asarray(original))):
-        return value.copy()
-    return value
+    (:func:`_shares`)."""
+    return value.copy() if _shares(value, original) else value
 
 
 def _scalar_levels(options, per_point: dict) -> dict:
@@ -544,19 +554,22 @@ def _limit_quantities(values: dict, depth, hydration) -> dict:
 
 
 def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: ChainInputs,
-            limits: dict, wanted: tuple):
+            limits: dict, wanted: tuple, given: dict):
     """The levels over a large input in blocks small enough for the processor's cache, each
     block's validity limits and result checks made on it there.
 
     The stored fields (:data:`_STORED`) and the derived ones in ``wanted`` are written out, as
     rows of one allocation (fewer fresh pages to map); the other derived ones are computed
-    when read (:data:`RULES`).
+    when read (:data:`RULES`). The inputs that are the caller's arrays (of the whole shape)
+    are copied into rows of it too, each block while it is in the cache: the derived fields
+    follow from the copies (:func:`_derivation_sources`).
 
     Returns
     -------
     tuple
         (stored fields by name, each of ``shape``; the derived fields written; the int64
-        validity flags of ``shape``).
+        validity flags of ``shape``; the copies of the caller's input arrays, by the names of
+        :data:`RULES`).
     """
     law = options[2]
     flat = {k: v if v is None or np.ndim(v) == 0 else
@@ -567,8 +580,10 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
     fields = [k for k in _STORED if not (k == "shear_strength" and law is None
                                          and np.ndim(per_point["tau"]) == 0)]
     fields += [k for k in wanted if k not in fields and k in _DERIVED_FIELDS]
-    store = np.empty((len(fields), size))
-    rows = dict(zip(fields, store, strict=True))
+    copied = [k for k in _INPUT_NAMES if np.shape(per_point[k]) == shape
+              and _shares(per_point[k], given[_INPUT_NAMES[k]])]
+    store = np.empty((len(fields) + len(copied), size))
+    rows = dict(zip(fields + [_INPUT_NAMES[k] for k in copied], store, strict=True))
     flags = np.zeros(size, np.int64)
     inputs_flags = evaluate_limits(inputs=checked)      # the non-finite inputs, once
     if inputs_flags.any():
@@ -578,7 +593,7 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
         part = {k: v if v is None or np.ndim(v) == 0 else v[block] for k, v in flat.items()}
         values = _levels(options, **part)
         with validated():       # a wanted field the levels do not compute, by its rule
-            for k, row in rows.items():
+            for k, row in rows.items():     # (and the inputs copied, under their names)
                 row[block] = values[k] if k in values else resolve_derived(k, values, RULES)
         q = _limit_quantities(values, depth if np.ndim(depth) == 0 else depth[block],
                               part["h"])
@@ -591,7 +606,8 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
             flags[block] = checked
     rows = {k: v.reshape(shape) for k, v in rows.items()}
     stored = {k: rows.pop(k) for k in fields if k in _STORED}
-    return stored, rows, flags.reshape(shape)
+    copies = {_INPUT_NAMES[k]: rows.pop(_INPUT_NAMES[k]) for k in copied}
+    return stored, rows, flags.reshape(shape), copies
 
 
 #: Points computed together when the inputs are large: a block's intermediate arrays stay in
