@@ -457,7 +457,7 @@ def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
     shape, hits = _limit_hits(_applicable(frozenset(quantities)), inputs, quantities)
     if hits:
         flags |= _combine(shape, hits)
-    elif np.broadcast_shapes(shape, flags.shape) != flags.shape:   # as |= would refuse
+    elif shape != flags.shape and np.broadcast_shapes(shape, flags.shape) != flags.shape:
         raise ValueError(f"add_limits: flags of shape {flags.shape} cannot hold the limits "
                          f"of shape {shape}")
     return flags
