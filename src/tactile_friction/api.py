@@ -32,6 +32,8 @@ def _check_shapes(**named) -> None:
     names only argument positions)."""
     shapes = {k: np.shape(v) for k, v in named.items()
               if type(v) not in _NO_SHAPE and np.shape(v) != ()}
+    if len(shapes) < 2:             # nothing to broadcast against
+        return
     try:
         np.broadcast_shapes(*shapes.values())
     except ValueError:

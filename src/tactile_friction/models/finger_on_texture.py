@@ -487,7 +487,12 @@ def _derivation_sources(options, per_point: dict, given: dict, copies: dict) -> 
     if applied:
         sources["deformation_load_ratio"] = 1.0             # Eq 3.9 as printed: F_def = F
     for key, name in _INPUT_NAMES.items():
-        sources[name] = copies[name] if name in copies else _own(per_point[key], given[name])
+        value = per_point[key]
+        if name in copies:
+            value = copies[name]
+        elif isinstance(value, np.ndarray) and value.ndim:     # (numbers are not followed)
+            value = _own(value, given[name])
+        sources[name] = value
     return sources
 
 
