@@ -61,6 +61,10 @@ ENCODINGS = ("float64", "float32")
 _BAND = ("friction_coefficient_p05", "friction_coefficient_median", "friction_coefficient_p95")
 #: largest block (an HDF5 chunk stays below its 4 GiB limit)
 _MAX_BLOCK = 1 << 27
+#: blocks in flight per worker thread: a finished block waits for the writes of those before
+#: it (it holds its compressed chunks, about 1.5 B per point), so that workers keep computing
+#: while the main thread writes
+_WINDOW = 2
 _SCHEDULERS = ("threads", "processes", "synchronous", "single-threaded")
 
 
@@ -114,8 +118,8 @@ def reuse_freed_memory() -> dict:
         applied["mallopt"] = all(mallopt(param, value) == 1 for param, value in (
             (_M_MMAP_THRESHOLD, 64 << 20), (_M_TRIM_THRESHOLD, 1 << 30),
             (_M_TOP_PAD, 64 << 20)))
-    multiarray = getattr(getattr(np, "_core", None), "multiarray", None)
-    switch = getattr(multiarray, "_set_madvise_hugepage", None)
+    core = getattr(np, "_core", None) or getattr(np, "core", None)    # numpy 2, numpy 1
+    switch = getattr(getattr(core, "multiarray", None), "_set_madvise_hugepage", None)
     if switch is not None:
         applied["numpy_hugepage"] = bool(switch(False))
     return applied
@@ -300,7 +304,8 @@ def _run(task, bounds, *, workers, scheduler):
         else:
             pool = cf.ThreadPoolExecutor(workers, thread_name_prefix="tactile-sweep")
         with pool:
-            yield from _in_order(lambda s, e: pool.submit(task, s, e), bounds, 2 * workers)
+            yield from _in_order(lambda s, e: pool.submit(task, s, e), bounds,
+                                 _WINDOW * workers)
         return
     from dask.distributed import Client
 
