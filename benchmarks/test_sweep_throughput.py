@@ -76,9 +76,9 @@ _CHILD = """
 import json, sys, time
 from tactile_friction.cli import main
 tiny, big = json.loads(sys.argv[1])
-assert main(tiny) == 0
+assert main(tiny, own_process=True) == 0          # as the tactile executable runs it (cli.run)
 t0, c0 = time.perf_counter(), time.process_time()
-assert main(big) == 0
+assert main(big, own_process=True) == 0
 wall, cpu = time.perf_counter() - t0, time.process_time() - c0
 hwm = next(int(line.split()[1]) * 1024 for line in open("/proc/self/status")
            if line.startswith("VmHWM"))

@@ -521,4 +521,21 @@ def test_inputs_copied_block_by_block_and_broadcast_ones_are_not_followed():
     for res, want in ((big, want_big), (grid, want_grid)):
         for key, value in _fields(want).items():
             np.testing.assert_array_equal(getattr(res, key), value, err_msg=key)
-    assert big._sources["tip_radius"].base is big.friction_coefficient.base   # one allocation
+    # the copies have an allocation of their own: a field kept alone does not keep them
+    assert not np.shares_memory(big._sources["tip_radius"], big.friction_coefficient)
+    assert big._sources["tip_radius"].base is big._sources["normal_load"].base
+
+
+def test_an_infinite_contact_ratio_keeps_its_limit_bit_in_both_paths():
+    """A contact ratio of +inf (finite inputs far outside the model's scales) is flagged both
+    as not finite and as at or beyond 1, in the scalar and in the block path."""
+    bits = validity.LIMITS["contact_ratio"].bit | validity.LIMITS[
+        "non_finite_result_contact_ratio"].bit
+    lam = np.full(2 * BLOCK + 7, 50e-6)
+    lam[7] = 1e-300
+    with np.errstate(all="ignore"):     # lambda^2 underflows: N = A1 / 0 (the point)
+        scalar = finger_on_texture(5e-6, 1e-300, 1.0, shear_strength=2e6)
+        big = finger_on_texture(5e-6, lam, 1.0, shear_strength=2e6)
+    assert np.isinf(scalar.contact_ratio) and int(scalar.validity_flags) & bits == bits
+    assert int(big.validity_flags[7]) & bits == bits
+    assert not big.validity_flags[8] & bits

@@ -262,5 +262,23 @@ def test_reuse_freed_memory_sets_glibc_and_numpy_in_its_process():
     applied, after = json.loads(out.stdout)
     assert applied["numpy_hugepage"] is True        # the advice before: on (as set here)
     assert after is False                           # off once set
-    if sys.platform.startswith("linux") and os.confstr("CS_GNU_LIBC_VERSION"):
+    try:
+        glibc = bool(os.confstr("CS_GNU_LIBC_VERSION"))
+    except (ValueError, OSError, AttributeError):       # not glibc (musl, macOS, Windows)
+        glibc = False
+    if glibc:
         assert applied["mallopt"] is True
+
+
+def test_a_sweep_run_in_a_callers_process_leaves_its_allocator_settings_alone():
+    """``tactile sweep`` makes the setting only in a process of its own (the ``tactile``
+    executable, ``cli.run``): run in this process (as ``tactile serve`` and the tests run
+    commands), numpy's huge-page advice is as it was."""
+    switch = np._core.multiarray._set_madvise_hugepage
+    before = switch(True)
+    try:
+        out = run("sweep", "--tip-radius", "1um,2um", "--spacing", "50um", "--format", "json")
+        assert out.returncode == 0, out.stderr
+        assert switch(True) is True         # still on: the sweep did not turn it off
+    finally:
+        switch(before)

@@ -283,3 +283,21 @@ def test_add_limits_ors_the_bits_in_place_as_evaluate_limits_gives_them():
         add_limits(np.zeros(50), **q)
     with pytest.raises(ValueError, match="shape"):
         add_limits(np.zeros(3, np.int64), relative_indentation=np.full(50, 0.1))
+
+
+def test_result_checks_keep_the_precision_of_the_field():
+    """The extremes are compared as numpy scalars: a long-double friction coefficient one ulp
+    above 5 is flagged."""
+    mu = np.array([1.0, 5.0], dtype=np.longdouble)
+    mu[1] = np.nextafter(np.longdouble(5.0), np.longdouble(6.0))
+    assert list(evaluate_results(np.zeros(2, np.int64), friction_coefficient=mu)) == [0, MU_HIGH]
+
+
+def test_add_limits_refuses_a_read_only_flag_array_whether_or_not_a_limit_is_violated():
+    from tactile_friction.validity import add_limits
+
+    flags = np.zeros(3, np.int64)
+    flags.flags.writeable = False
+    for ratio in (0.1, 2.0):
+        with pytest.raises(ValueError, match="read-only"):
+            add_limits(flags, relative_indentation=np.full(3, ratio))

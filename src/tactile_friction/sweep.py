@@ -85,39 +85,43 @@ def reuse_freed_memory() -> dict:
     """Keep the memory numpy frees in this process for its next arrays: a process-wide
     setting for long runs of large arrays on several threads (``tactile sweep`` makes it).
 
-    By default glibc maps an allocation above its threshold (1-32 MiB) fresh from the system
-    and unmaps it when freed, and numpy advises huge pages for arrays of 4 MiB and more. A
+    By default glibc maps an allocation above its threshold (128 KiB, raised as large blocks
+    are freed, up to 32 MiB) fresh from the system and unmaps it when freed, gives freed
+    memory at the top of its heap back, and numpy advises huge pages for arrays of 4 MiB and more. A
     sweep's blocks (0.5 kB per point) are then new memory every time, each page faulted in
     and zeroed by the kernel, and Linux serialises the page faults and unmaps of one process
     on its memory-map lock. Two threads evaluating blocks of a 10^7-point sweep spent 1.9-3.0 s
     in the kernel, against 0.4-0.9 s for one, and ran 1.09-1.36x faster than one; with this
     setting 0.5-0.7 s and 1.60-1.66x (docs/performance.md, 2026-12-15).
 
-    Sets glibc's ``M_MMAP_THRESHOLD`` to 64 MiB (larger blocks are still mapped on their own),
-    ``M_TRIM_THRESHOLD`` to 1 GiB and ``M_TOP_PAD`` to 64 MiB (``mallopt``), and turns numpy's
-    huge-page advice off (``NUMPY_MADVISE_HUGEPAGE=0``, at run time). The freed memory stays
-    with the process until it ends, so its resident size stays near its peak. Where the C
-    library is not glibc, only numpy's setting is made.
+    Sets glibc's ``M_MMAP_THRESHOLD`` to 64 MiB (32 MiB where glibc refuses more; larger
+    blocks are still mapped on their own), ``M_TRIM_THRESHOLD`` to 1 GiB and ``M_TOP_PAD`` to
+    64 MiB (``mallopt``), and turns numpy's huge-page advice off (``NUMPY_MADVISE_HUGEPAGE=0``,
+    at run time). The settings last as long as the process: its freed memory stays with it,
+    so its resident size stays near its peak. Only for a process that is the program's own
+    (``tactile`` calls it for ``sweep`` in its own process, not in a caller's, see
+    ``cli.main(own_process=)``). Where the C library is not glibc, only numpy's setting is
+    made.
 
     Returns
     -------
     dict
-        What was set: ``{"mallopt": bool, "numpy_hugepage": bool or None}`` (the huge-page
-        advice before; None where numpy has no such switch).
+        What was set: ``{"mallopt": bool, "numpy_hugepage": bool or None}`` (all three
+        ``mallopt`` settings taken; numpy's huge-page advice before the call, None where
+        numpy has no such switch).
     """
     import ctypes
-    import ctypes.util
 
     applied = {"mallopt": False, "numpy_hugepage": None}
     try:
-        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
-        mallopt = libc.mallopt
+        mallopt = ctypes.CDLL(None).mallopt     # the C library the interpreter runs on
     except (OSError, AttributeError):   # not glibc (musl, macOS, Windows): nothing to set
         mallopt = None
     if mallopt is not None:
-        applied["mallopt"] = all(mallopt(param, value) == 1 for param, value in (
-            (_M_MMAP_THRESHOLD, 64 << 20), (_M_TRIM_THRESHOLD, 1 << 30),
-            (_M_TOP_PAD, 64 << 20)))
+        taken = [mallopt(_M_MMAP_THRESHOLD, 64 << 20) == 1
+                 or mallopt(_M_MMAP_THRESHOLD, 32 << 20) == 1,
+                 mallopt(_M_TRIM_THRESHOLD, 1 << 30) == 1, mallopt(_M_TOP_PAD, 64 << 20) == 1]
+        applied["mallopt"] = all(taken)
     core = getattr(np, "_core", None) or getattr(np, "core", None)    # numpy 2, numpy 1
     switch = getattr(getattr(core, "multiarray", None), "_set_madvise_hugepage", None)
     if switch is not None:

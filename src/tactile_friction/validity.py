@@ -389,7 +389,7 @@ def _violated(lim: Limit, quantities: dict):
         # the extreme element (NaN ignored) tells whether any violates: one reduction, its
         # comparison with the bound in Python floats
         extreme = (np.fmax if lim.comparison in (">", ">=") else np.fmin).reduce(q, axis=None)
-        if not _SCALAR_COMPARISONS[lim.comparison](float(extreme), float(bound)):
+        if not _SCALAR_COMPARISONS[lim.comparison](extreme, bound):    # numpy scalars
             return None
     return COMPARISONS[lim.comparison](q, bound)
 
@@ -442,7 +442,8 @@ def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
     Parameters
     ----------
     flags : numpy.ndarray
-        A writable int64 bit mask of the broadcast shape of the inputs and quantities.
+        A writable int64 bit mask of the broadcast shape of the inputs and quantities
+        (TypeError for another type, ValueError when read-only).
     inputs, **quantities
         As for :func:`evaluate_limits`.
 
@@ -454,6 +455,8 @@ def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
     if not (isinstance(flags, np.ndarray) and flags.dtype == np.int64):
         raise TypeError(f"add_limits: flags must be an int64 numpy array, got "
                         f"{type(flags).__name__}")
+    if not flags.flags.writeable:
+        raise ValueError("add_limits: flags is read-only (the bits are OR-ed into it)")
     shape, hits = _limit_hits(_applicable(frozenset(quantities)), inputs, quantities)
     if hits:
         flags |= _combine(shape, hits)
@@ -533,8 +536,8 @@ def _result_hits(name: str, value, input_not_finite):
         return
     # the largest and smallest elements: both finite means every element is (a NaN makes
     # them NaN), and they tell whether any element violates a limit
-    high = float(np.maximum.reduce(arr, axis=None))
-    low = float(np.minimum.reduce(arr, axis=None))
+    high = np.maximum.reduce(arr, axis=None)    # numpy scalars of the field's precision
+    low = np.minimum.reduce(arr, axis=None)
     finite = None           # None: every element finite
     if not (-math.inf < low and high < math.inf):
         finite = np.isfinite(arr)

@@ -89,9 +89,8 @@ class Fingerpad:
 
     @cached_property
     def macro_law(self) -> PowerLaw:
-        """The macro power law of Eq 3.1."""
-        with validated():       # made once, from the checked fields
-            return PowerLaw(self.macro_coefficient, self.modulus_exponent, source=self.source)
+        """The macro power law of Eq 3.1 (made once; C0 is derived, so the law checks it)."""
+        return PowerLaw(self.macro_coefficient, self.modulus_exponent, source=self.source)
 
     @cached_property
     def area_constant(self) -> float:

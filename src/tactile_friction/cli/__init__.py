@@ -93,13 +93,24 @@ def _os_error(exc: OSError) -> int:
     return _error(text, 3)
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def run() -> None:
+    """The ``tactile`` executable (and ``python -m tactile_friction``): :func:`main` in a
+    process of its own, which it leaves with the exit status."""
+    sys.exit(main(own_process=True))
+
+
+def main(argv: Sequence[str] | None = None, *, own_process: bool = False) -> int:
     """Entry point of the ``tactile`` command; returns the exit status.
 
     Parameters
     ----------
     argv : sequence of str, optional
         The arguments after ``tactile`` (``sys.argv[1:]`` by default).
+    own_process : bool
+        True when the process is the command's (the ``tactile`` executable, :func:`run`): a
+        command may then make process-wide settings (``tactile sweep``:
+        ``sweep.reuse_freed_memory``). False (the default) in a caller's process (a Python
+        program, the tests, ``tactile serve``), which the command leaves as it found it.
     """
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
@@ -110,6 +121,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         getattr(args, "help_parser", build_parser()).print_help(sys.stderr)
         return 2
     args.argv = argv
+    args.own_process = own_process
     use_agg_backend()
     policy = output_policy(args)
     try:

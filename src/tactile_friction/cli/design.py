@@ -514,7 +514,6 @@ def run_sweep(args) -> int:
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers = {args.workers}: expected an integer >= 1 (default: the "
                          "cores available)")
-    reuse_freed_memory()    # this process is the command's: its blocks reuse freed memory
     surface = summits_from_args(args)
     axes, fixed = _sweep_axes(args, surface=surface is not None)
     skins = [s.strip() for s in (args.skin or "").split(",") if s.strip()]
@@ -526,6 +525,8 @@ def run_sweep(args) -> int:
     dims = [k for k, v in axes.items() if len(v) > 1]
     if args.plot and len(dims) >= 2:
         _plot_axes(args, dims)          # a bad --plot-axes is refused before the sweep runs
+    if getattr(args, "own_process", False):
+        reuse_freed_memory()    # the process is the command's: its blocks reuse freed memory
     if args.output is None:
         return _sweep_inline(args, axes, fixed, options)
     out = Path(args.output)

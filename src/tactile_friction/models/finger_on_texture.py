@@ -546,10 +546,8 @@ def _wanted_fields(fields) -> tuple:
 
 def _limit_quantities(values: dict, depth, hydration) -> dict:
     """The quantities of ``values`` (the levels' results, or a block of them) that the
-    validity limits test (``validity.evaluate_limits``). The contact ratio's limit (< 1) is
-    a result check too (``validity.evaluate_results``, which every result gets), so it is
-    tested there, once."""
-    q = {k: values[k] for k in ("relative_indentation",
+    validity limits test (``validity.evaluate_limits``)."""
+    q = {k: values[k] for k in ("contact_ratio", "relative_indentation",
                                 "indentation_over_radius", "spacing", "tip_radius",
                                 "asperity_indentation")}
     q.update(saddle_depth=depth, fingerpad_load=values["normal_load"])
@@ -566,8 +564,8 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
     The stored fields (:data:`_STORED`) and the derived ones in ``wanted`` are written out, as
     rows of one allocation (fewer fresh pages to map); the other derived ones are computed
     when read (:data:`RULES`). The inputs that are the caller's arrays (of the whole shape)
-    are copied into rows of it too, each block while it is in the cache: the derived fields
-    follow from the copies (:func:`_derivation_sources`).
+    are copied into rows of another allocation, each block while it is in the cache: the
+    derived fields follow from the copies (:func:`_derivation_sources`).
 
     Returns
     -------
@@ -587,8 +585,10 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
     fields += [k for k in wanted if k not in fields and k in _DERIVED_FIELDS]
     copied = [k for k in _INPUT_NAMES if np.shape(per_point[k]) == shape
               and _shares(per_point[k], given[_INPUT_NAMES[k]])]
-    store = np.empty((len(fields) + len(copied), size))
-    rows = dict(zip(fields + [_INPUT_NAMES[k] for k in copied], store, strict=True))
+    rows = dict(zip(fields, np.empty((len(fields), size)), strict=True))
+    if copied:      # an allocation of their own: a field kept alone does not keep them
+        rows.update(zip([_INPUT_NAMES[k] for k in copied], np.empty((len(copied), size)),
+                        strict=True))
     flags = np.zeros(size, np.int64)
     inputs_flags = evaluate_limits(inputs=checked)      # the non-finite inputs, once
     if inputs_flags.any():
@@ -603,12 +603,12 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
         q = _limit_quantities(values, depth if np.ndim(depth) == 0 else depth[block],
                               part["h"])
         here = add_limits(flags[block], **q, **limits)      # in place, where violated
-        checked = evaluate_results(
+        with_results = evaluate_results(
             here, friction_coefficient=values["friction_coefficient"],
             friction_force=values["friction_force"], contact_ratio=values["contact_ratio"],
             real_contact_area=values["real_contact_area"])
-        if checked is not here:
-            flags[block] = checked
+        if with_results is not here:
+            flags[block] = with_results
     rows = {k: v.reshape(shape) for k, v in rows.items()}
     stored = {k: rows.pop(k) for k in fields if k in _STORED}
     copies = {_INPUT_NAMES[k]: rows.pop(_INPUT_NAMES[k]) for k in copied}
