@@ -62,7 +62,7 @@ _BAND = ("friction_coefficient_p05", "friction_coefficient_median", "friction_co
 #: largest block (an HDF5 chunk stays below its 4 GiB limit)
 _MAX_BLOCK = 1 << 27
 #: blocks in flight per worker thread: a finished block waits for the writes of those before
-#: it (it holds its compressed chunks, about 1.5 B per point), so that workers keep computing
+#: it (it holds its compressed chunks, about 80 B per point), so that workers keep computing
 #: while the main thread writes
 _WINDOW = 2
 _SCHEDULERS = ("threads", "processes", "synchronous", "single-threaded")
