@@ -10,8 +10,9 @@ as timings:
   (``test_power_baseline``). Every cost of the call counts: per point the levels do 2 powers
   (Eq 3.2's F^(2/(3+alpha)), Paper C Eq 23's contact radius), 1 square root (Eq 2.25) and
   about 40 cheap float operations, the validity limits and result checks on each block
-  (about 12 reductions and comparisons), and the result writes 4 rows (mu, A1, a_i,
-  N F_app,i) to fresh memory; its other fields are derived when read
+  (about 14 reductions and comparisons), and the result writes 4 rows (mu, A1, a_i,
+  N F_app,i) to fresh memory, and 3 more with the copies of the caller's input arrays that
+  the derived fields follow from; its other fields are derived when read
   (``results.derived_field``). The same run also reports the chain with every field read
   (what ``to_dict`` of a large result costs), apart from the target;
 * a scalar ``api.predict`` with plain floats (tip_radius=5e-6, spacing=50e-6,

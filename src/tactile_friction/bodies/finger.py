@@ -106,7 +106,7 @@ class Fingerpad:
     @cached_property
     def micro_law(self) -> PowerLaw:
         """Stratum-corneum power law E = C_i a^gamma (Paper C Sec 3.4)."""
-        with validated():       # made once, from the checked fields (C_i > 0, |gamma| <= 3)
+        with validated():       # made once, from the checked fields (C_i > 0, -3 < gamma <= 3)
             return PowerLaw(self.micro_coefficient, self.micro_exponent, source=self.source)
 
     def apparent_contact_area(self, normal_load, countersurface_modulus=None):

@@ -28,8 +28,9 @@ values derived from them, again. Large inputs go through the levels in blocks of
 points (each level function once per block, its intermediate arrays in the processor's
 cache), each block's validity limits and result checks made there; only the friction
 coefficient, A1, a_i and N F_app,i (and tau of a law) are written out, as rows of one
-allocation, and the other fields are derived when first read (:data:`RULES`, one step each;
-``fields=`` computes them with the levels instead). Scalar inputs compute in Python floats.
+allocation, with copies of the caller's input arrays in another, and the other fields are
+derived from them when first read (:data:`RULES`, one step each; ``fields=`` computes them
+with the levels instead). Scalar inputs compute in Python floats.
 
 Hydration and soft countersurfaces (docs/hydration.md): a Corneometer reading ``hydration``
 scales the stratum-corneum coefficient C_i by :func:`tactile_friction.skin.hydration.
@@ -487,12 +488,7 @@ def _derivation_sources(options, per_point: dict, given: dict, copies: dict) -> 
     if applied:
         sources["deformation_load_ratio"] = 1.0             # Eq 3.9 as printed: F_def = F
     for key, name in _INPUT_NAMES.items():
-        value = per_point[key]
-        if name in copies:
-            value = copies[name]
-        elif isinstance(value, np.ndarray) and value.ndim:     # (numbers are not followed)
-            value = _own(value, given[name])
-        sources[name] = value
+        sources[name] = copies[name] if name in copies else _own(per_point[key], given[name])
     return sources
 
 
