@@ -267,29 +267,62 @@ def test_blocks_with_the_apparent_deformation_load_and_a_law_evaluated_on_the_co
     _compare(big, parts)
 
 
-def test_a_large_result_stores_four_rows_and_derives_the_others_when_read():
+def test_a_large_result_stores_the_friction_coefficient_and_derives_the_others_when_read():
     n = 2 * BLOCK + 1
     r, lam, f = _points(n, seed=5)
     big = finger_on_texture(r, lam, f, shear_strength=2e6)
     rows = {k for k, v in vars(big).items() if isinstance(v, np.ndarray) and v.size == n
             and v.strides != (0,) and k != "validity_flags"}
-    assert rows == {"friction_coefficient", "ridge_contact_area", "asperity_contact_radius",
-                    "apparent_load"}
-    assert len({id(getattr(big, k).base) for k in rows}) == 1     # rows of one allocation
+    assert rows == {"friction_coefficient"}     # A1, a_i, N F_app,i follow from the inputs
     derived = [fld.name for fld in dataclasses.fields(big) if fld.metadata.get("derived")]
-    assert derived and not any(k in vars(big) for k in derived)
+    assert {"ridge_contact_area", "asperity_contact_radius", "apparent_load"} <= set(derived)
+    assert not any(k in vars(big) for k in derived)
     ratio = big.contact_ratio                            # computed once, then kept
     assert big.contact_ratio is ratio and ratio.shape == (n,)
-    # each by its rule (Eq 3.6, 3.7, 2.1-2.4), from the stored fields and the inputs
-    n_asp = big.ridge_contact_area / lam**2
-    np.testing.assert_array_equal(big.asperities_in_contact, n_asp)
-    np.testing.assert_array_equal(big.real_contact_area,
-                                  n_asp * np.pi * big.asperity_contact_radius**2)
+    # each by its rule (Eq 3.5, 2.25, Paper C Eq 23, 3.6, 3.7, 2.1-2.4), from the inputs
+    finger = chain_module.resolve_finger("thesis-index")
+    with validated():
+        a1 = finger.ridge_contact_area(f)
+        n_asp = a1 / lam**2
+        f_app_i = chain_module.apparent_load(f / n_asp, chain_module.pull_off_force(r, 0.02))
+        a_i = finger.micro_law.contact_radius(r, f_app_i)
+    for key, want in (("ridge_contact_area", a1), ("asperities_in_contact", n_asp),
+                      ("apparent_load", n_asp * f_app_i), ("asperity_contact_radius", a_i),
+                      ("real_contact_area", n_asp * np.pi * a_i**2)):
+        np.testing.assert_array_equal(getattr(big, key), want, err_msg=key)
     np.testing.assert_array_equal(ratio, big.real_contact_area / big.apparent_contact_area)
     np.testing.assert_array_equal(big.friction_coefficient,
                                   big.adhesion_friction_coefficient
                                   + big.deformation_friction_coefficient)
     np.testing.assert_array_equal(big.friction_force, big.friction_coefficient * f)
+
+
+@pytest.mark.parametrize("kw", [
+    {"shear_strength": 2e6},
+    {"shear_law": EffectiveLoadFriction(0.3), "deformation_load": "apparent"},
+    {"shear_strength": 2e6, "hydration": 97.0},
+    {"shear_law": EffectiveLoadFriction(0.3), "countersurface_modulus": 2e7,
+     "shear_strength_at": "contact"}])
+def test_fields_derived_over_the_whole_array_have_the_bits_the_blocks_computed(kw):
+    """A large result derives A1, a_i and N F_app,i (powers and square roots) over the whole
+    array when read, where its blocks computed them for the checks: each element must come out
+    with the same bits (numpy's loops give an element's result independent of where it lies in
+    the array; the series contact radius, which iterates on the whole array, is stored)."""
+    n = 2 * BLOCK + 4099                    # blocks, and a last block of another length
+    r, lam, f = _points(n, seed=21)
+    lazy = finger_on_texture(r, lam, f, **kw)
+    stored = {k for k, v in vars(lazy).items() if isinstance(v, np.ndarray) and v.size == n
+              and v.strides != (0,) and k != "validity_flags"}
+    # the series contact radius is stored (A1 too, with a countersurface); closed forms not
+    want = {"friction_coefficient"} | ({"shear_strength"} if "shear_law" in kw else set())
+    if "countersurface_modulus" in kw:
+        want |= {"ridge_contact_area", "asperity_contact_radius"}
+    elif "hydration" in kw:
+        want |= {"asperity_contact_radius"}
+    assert stored == want
+    eager = finger_on_texture(r, lam, f, **kw, fields="all")    # every field from the blocks
+    for key in lazy.units():
+        np.testing.assert_array_equal(getattr(lazy, key), getattr(eager, key), err_msg=key)
 
 
 def test_fields_derived_later_follow_the_inputs_as_they_were_at_the_call():
@@ -342,11 +375,11 @@ def test_a_copy_by_replace_derives_on_its_own_and_is_checked_again():
     r, lam, f = np.full(n, 5e-6), np.full(n, 50e-6), np.linspace(0.5, 2.0, n)
     res = finger_on_texture(r, lam, f, shear_strength=2e6)
     assert bool(res.valid.all())
-    twice = dataclasses.replace(res, ridge_contact_area=2.0 * res.ridge_contact_area,
-                                friction_coefficient=np.full(n, 100.0))
-    np.testing.assert_array_equal(twice.asperities_in_contact,
-                                  2.0 * res.ridge_contact_area / lam**2)
-    np.testing.assert_array_equal(res.asperities_in_contact, res.ridge_contact_area / lam**2)
+    twice = dataclasses.replace(res, friction_coefficient=np.full(n, 100.0))
+    np.testing.assert_array_equal(twice.friction_force, 100.0 * f)     # F_mu = mu F, its own
+    np.testing.assert_array_equal(res.friction_force, res.friction_coefficient * f)
+    with pytest.raises(ValueError, match="ridge_contact_area"):        # derived: not an argument
+        dataclasses.replace(res, ridge_contact_area=2.0 * res.ridge_contact_area)
     assert not twice.valid.any()            # mu = 100 is beyond any measured friction
     assert "_results_checked" not in {fld.name for fld in dataclasses.fields(res)}
 

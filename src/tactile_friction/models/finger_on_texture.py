@@ -27,10 +27,12 @@ functions are called inside ``units.validated``, so that they do not check the i
 values derived from them, again. Large inputs go through the levels in blocks of ``_BLOCK``
 points (each level function once per block, its intermediate arrays in the processor's
 cache), each block's validity limits and result checks made there; only the friction
-coefficient, A1, a_i and N F_app,i (and tau of a law) are written out, as rows of one
-allocation, with copies of the caller's input arrays in another, and the other fields are
-derived from them when first read (:data:`RULES`, one step each; ``fields=`` computes them
-with the levels instead). Scalar inputs compute in Python floats.
+coefficient (and tau of a law, and the series contact radius that iterates: ``_kept``) is
+written out, with copies of the caller's input arrays in another allocation, and the other
+fields are derived from them when first read (:data:`RULES`; ``fields=`` computes them with
+the levels instead). Closed forms give each element the same bits in a block as over the whole
+array, so a field derived later has the bits the checks saw. Scalar inputs compute in Python
+floats.
 
 Hydration and soft countersurfaces (docs/hydration.md): a Corneometer reading ``hydration``
 scales the stratum-corneum coefficient C_i by :func:`tactile_friction.skin.hydration.
@@ -179,24 +181,56 @@ def _asperity_modulus(contact_radius, finger: Fingerpad, hydration, countersurfa
                                     finger.micro_exponent, e_ser)
 
 
+def _ridge_contact_area(finger: Fingerpad, normal_load, countersurface_modulus):
+    """A1 of the fingerpad at F, Eq 3.5 with A0 of Eq 3.2-3.3 (in series with a compliant
+    countersurface, ``Fingerpad.ridge_contact_area``) [m^2]."""
+    return finger.ridge_contact_area(normal_load, countersurface_modulus)
+
+
+def _asperity_apparent_load(normal_load, asperities, asperity_adhesion_force):
+    """F_app,i: the JKR apparent load of one asperity, Eq 2.25 at F_i = F / N [N]."""
+    return apparent_load(normal_load / asperities, asperity_adhesion_force)
+
+
+def _asperity_contact_radius(tip_radius, asperity_apparent_load, finger: Fingerpad, hydration,
+                             countersurface_modulus):
+    """a_i under F_app,i: Paper C Eq 23 (Eq 2.27) on the finger's own stratum corneum, or the
+    series contact radius on the softened one and a compliant countersurface (Eq 2.7,
+    ``contact.compliant``) [m]."""
+    if hydration is None and countersurface_modulus is None:
+        return finger.micro_law.contact_radius(tip_radius, asperity_apparent_load)
+    e_ser = np.inf if countersurface_modulus is None else countersurface_modulus
+    return power_law_series_contact_radius(tip_radius, asperity_apparent_load,
+                                           _micro_coefficient(finger, hydration),
+                                           finger.micro_exponent, e_ser)
+
+
 def _adhesion_coefficient(shear_strength, real_contact_area, normal_load):
     """tau A_real / F: Eq 2.3 over the applied load [-]."""
     return adhesion_friction_force(shear_strength, real_contact_area) / normal_load
 
 
-#: How the quantities of :class:`FingerTextureResult` follow from the few the levels must
-#: compute (A1, a_i, N F_app,i, and tau for a law) and the checked inputs: name ->
-#: (arguments, function) (``results.resolve_derived``), the functions called inside
-#: ``units.validated``. The chain computes them by these rules too (in each block, for the
-#: friction coefficient and the validity checks), so a field read later has the bits the
-#: checks saw. Paper C Eq 13 takes F_i / F_app,i, which is F / (N F_app,i): the totals serve.
+#: How the quantities of :class:`FingerTextureResult` follow from the checked inputs (and the
+#: friction coefficient, and tau for a law): name -> (arguments, function)
+#: (``results.resolve_derived``), the functions called inside ``units.validated``. The chain's
+#: levels call the same functions on the same arguments (in each block, for the friction
+#: coefficient and the validity checks), so a field read later has the bits the checks saw.
+#: Paper C Eq 13 takes F_i / F_app,i, which is F / (N F_app,i): the totals serve.
 RULES = {
+    "ridge_contact_area": (("finger", "normal_load", "countersurface_modulus"),
+                           _ridge_contact_area),                               # Eq 3.5
     "asperities_in_contact": (("ridge_contact_area", "spacing"),
                               asperities_in_contact),                           # Eq 3.6
     "apparent_contact_area": (("ridge_contact_area", "ridge_area_ratio"),
                               operator.truediv),                                # A0 = A1/(2 a1 eta)
     "asperity_adhesion_force": (("tip_radius", "work_of_adhesion"), pull_off_force),  # Eq 2.23
     "adhesion_force": (("asperities_in_contact", "asperity_adhesion_force"), operator.mul),
+    "asperity_apparent_load": (("normal_load", "asperities_in_contact",
+                                "asperity_adhesion_force"), _asperity_apparent_load),  # Eq 2.25
+    "apparent_load": (("asperities_in_contact", "asperity_apparent_load"), operator.mul),
+    "asperity_contact_radius": (("tip_radius", "asperity_apparent_load", "finger",
+                                 "hydration", "countersurface_modulus"),
+                                _asperity_contact_radius),                     # Paper C Eq 23
     "real_contact_area": (("asperities_in_contact", "asperity_contact_radius"), _spots_area),
     "contact_ratio": (("real_contact_area", "apparent_contact_area"), operator.truediv),  # Eq 3.7
     "relative_indentation": (("asperity_contact_radius", "tip_radius"),
@@ -224,10 +258,10 @@ class FingerTextureResult(ResultMixin):
     """Result of :func:`finger_on_texture`; every field is an array broadcast over the inputs.
 
     Field units are in ``FingerTextureResult.units()``; names match the JSON keys of
-    ``tactile predict``. The friction coefficient and the quantities the levels must compute
-    (A1, a_i, the total apparent load, tau) are stored; the others follow from them and the
-    inputs in one step each (:data:`RULES`) and are computed when first read
-    (``results.derived_field``).
+    ``tactile predict``. A large result stores the friction coefficient (and tau of a law,
+    and the series contact radius of a softened or compliant contact); the others follow from
+    it and the inputs (:data:`RULES`) and are computed when first read
+    (``results.derived_field``). A small one keeps every field its levels computed.
     """
 
     DERIVED = RULES
@@ -239,17 +273,17 @@ class FingerTextureResult(ResultMixin):
         "1", "3/16 beta (a_i/R) F_def / F")
     friction_force: np.ndarray = derived_field("N", "F_mu = mu F, Eq 3.9")
     apparent_contact_area: np.ndarray = derived_field("m^2", "A0, Eq 3.2")
-    ridge_contact_area: np.ndarray = quantity_field("m^2", "A1, Eq 3.5")
+    ridge_contact_area: np.ndarray = derived_field("m^2", "A1, Eq 3.5")
     real_contact_area: np.ndarray = derived_field("m^2", "A_real = N pi a_i^2")
     contact_ratio: np.ndarray = derived_field("1", "A_real / A0, Eq 3.7")
     relative_indentation: np.ndarray = derived_field("1", "a_i / R, Eq 3.8")
-    asperity_contact_radius: np.ndarray = quantity_field("m", "a_i, Paper C Eq 23")
+    asperity_contact_radius: np.ndarray = derived_field("m", "a_i, Paper C Eq 23")
     asperity_indentation: np.ndarray = derived_field("m", "delta_i, Paper C Eq 13")
     asperity_modulus: np.ndarray = derived_field(
         "Pa", "E* at a_i: C_i a_i^gamma, in series with the countersurface (Eq 2.7)")
     asperities_in_contact: np.ndarray = derived_field("1", "N = A1 / lambda^2, Eq 3.6")
     adhesion_force: np.ndarray = derived_field("N", "N F_adh,i, total (Eq 2.23)")
-    apparent_load: np.ndarray = quantity_field("N", "N F_app,i, total (Eq 2.25)")
+    apparent_load: np.ndarray = derived_field("N", "N F_app,i, total (Eq 2.25)")
     shear_strength: np.ndarray = quantity_field("Pa", "tau used in the adhesion term")
     validity_flags: np.ndarray = quantity_field("1", "bit mask of validity.LIMITS")
     inputs: dict = None  # type: ignore[assignment]
@@ -557,9 +591,9 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
     """The levels over a large input in blocks small enough for the processor's cache, each
     block's validity limits and result checks made on it there.
 
-    The stored fields (:data:`_STORED`) and the derived ones in ``wanted`` are written out, as
-    rows of one allocation (fewer fresh pages to map); the other derived ones are computed
-    when read (:data:`RULES`). The inputs that are the caller's arrays (of the whole shape)
+    The stored fields (:data:`_STORED`), the derived ones in ``wanted`` and those of
+    :func:`_kept` are written out, as rows of one allocation; the other derived ones are
+    computed when read (:data:`RULES`). The inputs that are the caller's arrays (of the whole shape)
     are copied into rows of another allocation, each block while it is in the cache: the
     derived fields follow from the copies (:func:`_derivation_sources`).
 
@@ -578,7 +612,8 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
         depth = np.ascontiguousarray(np.broadcast_to(depth, shape)).reshape(-1)
     fields = [k for k in _STORED if not (k == "shear_strength" and law is None
                                          and np.ndim(per_point["tau"]) == 0)]
-    fields += [k for k in wanted if k not in fields and k in _DERIVED_FIELDS]
+    fields += [k for k in wanted + _kept(per_point) if k not in fields
+               and k in _DERIVED_FIELDS]
     copied = [k for k in _INPUT_NAMES if np.shape(per_point[k]) == shape
               and _shares(per_point[k], given[_INPUT_NAMES[k]])]
     rows = dict(zip(fields, np.empty((len(fields), size)), strict=True))
@@ -611,12 +646,26 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
     return stored, rows, flags.reshape(shape), copies
 
 
+def _kept(per_point: dict) -> tuple:
+    """The derived fields a large result stores although :data:`RULES` could derive them:
+    those whose function iterates over the whole array (the series contact radius of a
+    softened stratum corneum or a compliant countersurface stops when its largest step is
+    small, ``contact.compliant``), so that computed again over the whole shape they could
+    differ in the last bits from what the blocks' checks saw. Closed forms (powers, square
+    roots, the four operations) give each element the same bits in a block as in the whole
+    array."""
+    if per_point["e_cs"] is not None:
+        return "ridge_contact_area", "asperity_contact_radius"
+    if per_point["h"] is not None:
+        return ("asperity_contact_radius",)
+    return ()
+
+
 #: Points computed together when the inputs are large: a block's intermediate arrays stay in
 #: the processor's cache (each level function is called once per block).
 _BLOCK = 16384
 #: The fields a large result stores (the others follow by :data:`RULES` when read).
-_STORED = ("friction_coefficient", "ridge_contact_area", "asperity_contact_radius",
-           "apparent_load", "shear_strength")
+_STORED = ("friction_coefficient", "shear_strength")
 
 
 def _levels(options, r, lam, f, w, beta, tau, h, e_cs) -> dict:
@@ -629,19 +678,17 @@ def _levels(options, r, lam, f, w, beta, tau, h, e_cs) -> dict:
     levels do not check them again), and each derived quantity as its rule in :data:`RULES`
     computes it (the same function of the same arguments: a test holds them equal).
     """
-    fp, micro, law, applied, at_contact = options
+    fp, _micro, law, applied, at_contact = options
     with validated():
-        a1 = fp.ridge_contact_area(f, e_cs)                   # Eq 3.5 (A0: Eq 3.2-3.3)
+        a1 = _ridge_contact_area(fp, f, e_cs)                 # Eq 3.5 (A0: Eq 3.2-3.3)
         n = asperities_in_contact(a1, lam)                    # Eq 3.6 (square texture)
         f_adh_i = pull_off_force(r, w)                        # Eq 2.23
-        f_app_i = apparent_load(f / n, f_adh_i)               # Eq 2.25 at F_i = F / N
-        a_ref = micro.contact_radius(r, f_app_i)              # Paper C Eq 23 (Eq 2.27)
+        f_app_i = _asperity_apparent_load(f, n, f_adh_i)      # Eq 2.25 at F_i = F / N
+        a_ref = _asperity_contact_radius(r, f_app_i, fp, None, None)  # Paper C Eq 23
         if h is None and e_cs is None:
             a_i = a_ref
         else:                                                 # softened SC, compliant surface
-            e_ser = np.inf if e_cs is None else e_cs
-            a_i = power_law_series_contact_radius(r, f_app_i, _micro_coefficient(fp, h),
-                                                  fp.micro_exponent, e_ser)
+            a_i = _asperity_contact_radius(r, f_app_i, fp, h, e_cs)
         f_app = n * f_app_i
         real_area = _spots_area(n, a_i)                       # N circular spots
         if law is None:
@@ -662,7 +709,8 @@ def _levels(options, r, lam, f, w, beta, tau, h, e_cs) -> dict:
             "loss_fraction": beta, "ridge_area_ratio": fp.ridge_area_ratio, "finger": fp,
             "hydration": h, "countersurface_modulus": e_cs,
             "ridge_contact_area": a1, "asperities_in_contact": n,
-            "asperity_adhesion_force": f_adh_i, "asperity_contact_radius": a_i,
+            "asperity_adhesion_force": f_adh_i, "asperity_apparent_load": f_app_i,
+            "asperity_contact_radius": a_i,
             "apparent_load": f_app, "real_contact_area": real_area, "shear_strength": tau,
             "relative_indentation": rel, "asperity_indentation": delta_i,
             "indentation_over_radius": delta_i / r, "deformation_load_ratio": load_ratio,
