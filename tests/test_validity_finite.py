@@ -285,6 +285,24 @@ def test_add_limits_ors_the_bits_in_place_as_evaluate_limits_gives_them():
         add_limits(np.zeros(3, np.int64), relative_indentation=np.full(50, 0.1))
 
 
+def test_add_limits_ors_high_bits_and_non_finite_inputs_as_evaluate_limits_gives_them():
+    """The narrow masks OR-ed in keep every bit: the fingerpad-load limit (bit 2^56, a uint64
+    mask) and the named non-finite inputs (uint32), with a flag array of a wider shape."""
+    from tactile_friction.validity import ChainInputs, add_limits
+
+    load = np.array([1.0, 80.0, 2.0, 60.0])             # 80 N and 60 N beyond 50 N
+    ratio = np.array([[0.1, 0.2, 1.5, 0.1]])            # a row, broadcast against 3 rows
+    checked = ChainInputs()
+    checked.check(np.array([5e-6, np.nan, 5e-6, np.inf]), "tip_radius", "m")
+    want = evaluate_limits(inputs=checked, fingerpad_load=load, relative_indentation=ratio)
+    assert want.shape == (1, 4) and int(want[0, 1]) >= 1 << 56     # the high bit is there
+    start = np.arange(12, dtype=np.int64).reshape(3, 4) << 30
+    flags = start.copy()
+    assert add_limits(flags, inputs=checked, fingerpad_load=load,
+                      relative_indentation=ratio) is flags
+    np.testing.assert_array_equal(flags, start | want)
+
+
 def test_result_checks_keep_the_precision_of_the_field():
     """The extremes are compared as numpy scalars: a long-double friction coefficient one ulp
     above 5 is flagged."""

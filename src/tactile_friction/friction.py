@@ -61,7 +61,7 @@ def deformation_friction_force(loss_fraction, relative_indentation, normal_load)
                        min_inclusive=True)
     rel = check_array(relative_indentation, "relative_indentation", "", min_inclusive=True)
     f = check_array(normal_load, "normal_load", "N", min_inclusive=True)
-    return 3.0 / 16.0 * beta * rel * f
+    return 3.0 / 16.0 * beta * f * rel      # the scalars first: one array operation for them
 
 
 def two_term_friction_force(shear_strength, real_contact_area, loss_fraction,
@@ -439,6 +439,8 @@ class EffectiveLoadFriction(ShearLaw):
         f_app = _needs_adhesive_load(self, adhesive_load)
         area = np.asarray(real_contact_area, dtype=float)
         shape = np.broadcast_shapes(area.shape, np.shape(normal_load), f_app.shape)
+        if area.size and np.fmin.reduce(area, axis=None) > 0.0:    # no empty spot: a quotient
+            return np.broadcast_to(self.adhesion_coefficient * f_app / area, shape)
         with np.errstate(divide="ignore", invalid="ignore"):
             tau = self.adhesion_coefficient * f_app / area
         return np.broadcast_to(np.where((area == 0) & (f_app == 0), 0.0, tau), shape)

@@ -331,13 +331,14 @@ def broadcast_shape(shapes) -> tuple:
     return np.broadcast_shapes(*distinct)
 
 
-def _combine(shape: tuple, hits: list) -> np.ndarray:
+def _combine(shape: tuple, hits: list, widen: bool = True) -> np.ndarray:
     """The int64 bit mask of ``shape`` with each (bits, where) of ``hits`` set.
 
     Built compactly: the violations are boolean masks; they are combined in the narrowest
     unsigned type that holds the bits set (uint8 for the limits of bits 1-128, uint16 up to
-    bit 2^15, uint32 for the named non-finite inputs, uint64 for the named non-finite
-    results) and widened to int64 once.
+    bit 2^15, uint32 for the named non-finite inputs, uint64 from bit 2^32: the named
+    non-finite results and the fingerpad load) and widened to int64 once (``widen=False``:
+    returned in that narrow type, for a caller that ORs it into int64 flags).
     """
     if not shape:       # OR, not a sum: several results may carry the same bit
         return np.array(functools.reduce(operator.or_, (bits for bits, where in hits
@@ -354,7 +355,7 @@ def _combine(shape: tuple, hits: list) -> np.ndarray:
             acc |= one(bits)
         else:           # a bool mask as 0/1 bytes, times the bits (no int64 temporaries)
             acc |= np.asarray(where, dtype=bool).view(np.uint8) * one(bits)
-    return acc.astype(np.int64)
+    return acc.astype(np.int64) if widen else acc
 
 
 #: The keywords :func:`evaluate_limits` accepts: every ``argument`` and ``reference`` of the
@@ -458,8 +459,10 @@ def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
     if not flags.flags.writeable:
         raise ValueError("add_limits: flags is read-only (the bits are OR-ed into it)")
     shape, hits = _limit_hits(_applicable(frozenset(quantities)), inputs, quantities)
-    if hits:
-        flags |= _combine(shape, hits)
+    if hits:            # OR-ed in from the narrow mask (no int64 temporary)
+        mask = _combine(shape, hits, widen=False)
+        np.bitwise_or(flags, mask.view(np.int64) if mask.dtype == np.uint64 else mask,
+                      out=flags)
     elif shape != flags.shape and np.broadcast_shapes(shape, flags.shape) != flags.shape:
         raise ValueError(f"add_limits: flags of shape {flags.shape} cannot hold the limits "
                          f"of shape {shape}")

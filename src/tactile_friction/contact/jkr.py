@@ -39,7 +39,7 @@ def pull_off_force(radius, work_of_adhesion):
     """
     r = check_array(radius, "radius", "m")
     w = check_array(work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
-    return 1.5 * np.pi * r * w
+    return 1.5 * np.pi * w * r      # the constants first: one array operation for a scalar W12
 
 
 def work_of_adhesion_from_surface_energies(surface_energy_1, surface_energy_2):
@@ -74,10 +74,10 @@ def apparent_load(normal_load, adhesion_force):
         f, fa = normal_load, adhesion_force
         if type(f) is float and type(fa) is float:      # a scalar chain: plain floats
             margin = f + fa
-            return f + 2.0 * fa + 2.0 * math.sqrt(fa * (margin if margin > 0.0 or
-                                                         margin != margin else 0.0))
+            return f + 2.0 * (fa + math.sqrt(fa * (margin if margin > 0.0 or
+                                                   margin != margin else 0.0)))
         f, fa = np.asarray(f, dtype=float), np.asarray(fa, dtype=float)
-        return f + 2.0 * fa + 2.0 * np.sqrt(fa * np.maximum(f + fa, 0.0))
+        return f + 2.0 * (fa + np.sqrt(fa * np.maximum(f + fa, 0.0)))
     f = np.asarray(normal_load, dtype=float)
     fa = check_array(adhesion_force, "adhesion_force", "N", min_inclusive=True)
     if np.any(np.isinf(f)):
@@ -90,7 +90,7 @@ def apparent_load(normal_load, adhesion_force):
         value = np.broadcast_to(f, below.shape)[below].flat[0]
         raise InputError(f"normal_load = {value:g} N is out of range: expected >= "
                          f"-adhesion_force (the JKR pull-off load)")
-    return f + 2.0 * fa + 2.0 * np.sqrt(fa * np.maximum(margin, 0.0))
+    return f + 2.0 * (fa + np.sqrt(fa * np.maximum(margin, 0.0)))     # F + 2(F_adh + sqrt(..))
 
 
 def jkr_contact_radius(radius, normal_load, reduced_modulus, work_of_adhesion):
@@ -167,7 +167,7 @@ def jkr_indentation_from_contact_radius(radius, contact_radius, normal_load, app
     fapp = check_array(apparent_load, "apparent_load", "N", min_inclusive=True)
     if type(fapp) is float and type(normal_load) is float:   # plain floats (validated)
         ratio = 1.0 if fapp == 0.0 else normal_load / fapp
-        return a**2 / (3.0 * r) * (1.0 + 2.0 * ratio)
+        return a * a / r * (1.0 / 3.0 + 2.0 / 3.0 * ratio)
     f = np.asarray(normal_load, dtype=float)
     with np.errstate(invalid="ignore", divide="ignore"):
         ratio = f / fapp
@@ -175,7 +175,8 @@ def jkr_indentation_from_contact_radius(radius, contact_radius, normal_load, app
         unloaded = fapp == 0
         if unloaded.any():
             ratio = np.where(unloaded, 1.0, ratio)
-    return a**2 / (3.0 * r) * (1.0 + 2.0 * ratio)
+    # a^2/(3R) (1 + 2 F/F_app), the constants folded: five array operations, not six
+    return a * a / r * (1.0 / 3.0 + 2.0 / 3.0 * ratio)
 
 
 def jkr_zero_load_contact_radius(radius, reduced_modulus, work_of_adhesion):

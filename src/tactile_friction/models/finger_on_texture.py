@@ -621,9 +621,8 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
         rows.update(zip([_INPUT_NAMES[k] for k in copied], np.empty((len(copied), size)),
                         strict=True))
     flags = np.zeros(size, np.int64)
-    inputs_flags = evaluate_limits(inputs=checked)      # the non-finite inputs, once
-    if inputs_flags.any():
-        flags[:] = np.broadcast_to(inputs_flags, shape).reshape(-1)
+    if checked.non_finite:      # the non-finite inputs, once (none: no mask of zeros made)
+        flags[:] = np.broadcast_to(evaluate_limits(inputs=checked), shape).reshape(-1)
     for start in range(0, size, _BLOCK):
         block = slice(start, start + _BLOCK)
         part = {k: v if v is None or np.ndim(v) == 0 else v[block] for k, v in flat.items()}

@@ -67,7 +67,8 @@ def power_law_contact_radius(radius, normal_load, coefficient, exponent):
     f = check_array(normal_load, "normal_load", "N", min_inclusive=True)
     c = check_array(coefficient, "coefficient", "Pa m^-x")
     x = check_array(exponent, "exponent", "", minimum=-3.0)
-    return (0.75 * r * f / c) ** (1.0 / (3.0 + x))     # = K F^(1/(3+x)), one power
+    # = K F^(1/(3+x)), one power; 3/(4C) first: two array operations for a scalar C
+    return (0.75 / c * r * f) ** (1.0 / (3.0 + x))
 
 
 @dataclass(frozen=True)
