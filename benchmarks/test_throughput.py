@@ -10,14 +10,15 @@ as timings:
   (``test_power_baseline``). Every cost of the call counts: per point the levels do 2 powers
   (Eq 3.2's F^(2/(3+alpha)), Paper C Eq 23's contact radius), 1 square root (Eq 2.25) and
   about 40 cheap float operations, the validity limits and result checks on each block
-  (about 14 reductions and comparisons), and the result writes 4 rows (mu, A1, a_i,
-  N F_app,i) to fresh memory, and 3 more with the copies of the caller's input arrays that
-  the derived fields follow from; its other fields are derived when read
-  (``results.derived_field``). The same run also reports the chain with every field read
-  (what ``to_dict`` of a large result costs), apart from the target;
+  (about 14 reductions and comparisons), and the result writes 1 row (mu) to fresh memory,
+  and 3 more with the copies of the caller's input arrays that the derived fields follow
+  from; its other fields are derived when read (``results.derived_field``). The same run
+  also reports the chain with every field read (what ``to_dict`` of a large result costs),
+  apart from the target;
 * a scalar ``api.predict`` with plain floats (tip_radius=5e-6, spacing=50e-6,
   normal_load=1.0): under 50 us, with its ratio to a plain-Python Hertz contact radius
-  timed in the same run;
+  timed in the same run; the result's fields other than mu and tau become numpy scalars when
+  read, so the call with every field read is reported too, apart from the target;
 * layered contact solve (Paper B Fig 8), vectorised: >= 2e6 points per second at 1e6 points
   and >= 500x a per-point :func:`scipy.optimize.brentq` solve of the same equation, timed
   here, with the same results (largest relative difference of the contact radius, <= 1e-10);
@@ -122,6 +123,18 @@ def test_scalar_predict(benchmark, throughput):
         "baseline": f"a plain-Python Hertz radius ({hertz * 1e6:.2g} us): the cost of one "
                     f"predict in Hertz calls",
         "target": f"< 50 us: {seconds * 1e6:.1f} us"}
+    # a scalar result makes its other fields numpy scalars when they are read: the call with
+    # every field read, as a caller that wants them all (to_dict) pays, reported apart
+    names = list(res.units())
+
+    def every_field():
+        out = call()
+        return [getattr(out, k) for k in names]
+
+    whole = _per_call(every_field, 2000)
+    throughput["scalar api.predict, every field read"] = {
+        "points_per_second": 1.0 / whole, "ratio": whole / hertz,
+        "baseline": "plain-Python Hertz radii", "target": f"(reported: {whole * 1e6:.1f} us)"}
 
 
 def _brentq_one(skin, radius, load):

@@ -449,6 +449,20 @@ def test_scalar_chain_gives_the_one_element_results():
         np.testing.assert_array_equal(value, _fields(arr)[key][0], err_msg=key)
 
 
+def test_a_scalar_result_makes_its_fields_numpy_scalars_when_read_and_a_copy_its_own():
+    law = EffectiveLoadFriction(0.3)
+    one = finger_on_texture(5e-6, 50e-6, 1.0, shear_law=law)
+    derived = [fld.name for fld in dataclasses.fields(one) if fld.metadata.get("derived")]
+    assert not any(k in vars(one) for k in derived)      # kept as the floats the checks saw
+    assert type(one.friction_coefficient) is np.float64 and type(one.shear_strength) is np.float64
+    ratio = one.contact_ratio
+    assert type(ratio) is np.float64 and one.contact_ratio is ratio     # made once, then kept
+    np.testing.assert_array_equal(one.friction_force, one.friction_coefficient * 1.0)
+    twice = dataclasses.replace(one, friction_coefficient=np.float64(2.0))
+    assert twice.friction_force == 2.0                   # F_mu = mu F from its own mu
+    assert twice.contact_ratio == ratio                  # the levels' values follow the inputs
+
+
 # -- the scalar predict's fast paths -----------------------------------------------------------
 
 def test_predict_with_floats_equals_predict_through_arrays_and_quantities():

@@ -429,9 +429,9 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
         int64 bit mask broadcast over the inputs and quantities (0-d for scalars).
     """
     plan = _applicable(frozenset(quantities))
-    if all(isinstance(v, float) or type(v) is tuple for v in quantities.values()) and (
-            not inputs or all(isinstance(v, float) for v in inputs.values())):
-        return _scalar_limits(plan, inputs, quantities)
+    bits = _scalar_limits(_scalar_plan(plan), inputs, quantities)
+    if bits is not None:        # plain numbers: one float comparison per limit
+        return np.array(bits, dtype=np.int64)
     return _combine(*_limit_hits(plan, inputs, quantities))
 
 
@@ -504,18 +504,46 @@ def _applicable(names: frozenset) -> tuple:
                  and (not lim.reference or lim.reference in names))
 
 
-def _scalar_limits(plan: tuple, inputs, quantities: dict) -> np.ndarray:
-    """:func:`evaluate_limits` on plain numbers: each limit of ``plan`` one float comparison
-    (:func:`_violated`'s path for plain numbers), the bits OR-ed in a Python int."""
+@functools.lru_cache(maxsize=64)
+def _scalar_plan(plan: tuple) -> tuple:
+    """``plan`` (limits of :data:`LIMITS`) as (bit, argument, reference or None, value,
+    comparison on plain numbers or None for ``outside``) tuples, made once per plan."""
+    return tuple((lim.bit, lim.argument, lim.reference or None, lim.value,
+                  None if lim.comparison == "outside" else _SCALAR_COMPARISONS[lim.comparison])
+                 for lim in plan)
+
+
+def _scalar_limits(plan: tuple, inputs, quantities: dict) -> int | None:
+    """The bits of :func:`evaluate_limits` on plain numbers, as a Python int: each limit of
+    ``plan`` (a :func:`_scalar_plan`) one float comparison, as :func:`_violated` makes it on
+    plain numbers (a comparison with NaN is False); None as soon as a quantity or an input
+    the limits read is not a plain number (the caller then takes the array path)."""
+    if inputs:
+        for value in inputs.values():
+            if not isinstance(value, float):
+                return None
     bits = 0
-    for lim in plan:
-        if _violated(lim, quantities):
-            bits |= lim.bit
+    for bit, argument, reference, value, compare in plan:
+        q = quantities[argument]
+        if not isinstance(q, float):
+            return None
+        if compare is None:                 # outside a (low, high) range
+            low, high = quantities[reference]
+            hit = q < low or q > high
+        elif reference is None:
+            hit = compare(q, value)
+        else:
+            ref = quantities[reference]
+            if not isinstance(ref, float):
+                return None
+            hit = compare(q, ref if value == 1.0 else value * ref)
+        if hit:
+            bits |= bit
     if inputs:
         for bit, where in _non_finite_hits(inputs):
             if where is True or where:
                 bits |= bit
-    return np.array(bits, dtype=np.int64)
+    return bits
 
 
 def _result_hits(name: str, value, input_not_finite):

@@ -448,30 +448,10 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
                shear_strength_at == "contact")
     shape = broadcast_shape([() if isinstance(depth, float) else np.shape(depth)]
                             + [v.shape for v in per_point.values() if v is not None])
-    size = math.prod(shape)
     limits = {"ridge_width": 2.0 * fp.ridge_half_width}
     if h is not None:
         limits["hydration_range"] = HYDRATION_DATA_RANGE
-    wanted = _wanted_fields(fields)
-    given = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
-             "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
-             "hydration": hydration, "countersurface_modulus": countersurface_modulus}
-    copies = {}
-    if size < 2 * _BLOCK:
-        values = (_levels(options, **per_point) if shape else
-                  _scalar_levels(options, per_point))
-        out = {k: values[k] for k in _STORED}
-        flags = evaluate_limits(inputs=checked, **_limit_quantities(values, depth, h), **limits)
-        checked_results = False
-    else:
-        out, known, flags, copies = _blocks(options, per_point, shape, size, depth, checked,
-                                            limits, wanted, given)
-        checked_results = True      # in each block, on its fields (evaluate_results)
-    if "shear_strength" not in out:                 # a constant tau: not stored per point
-        out["shear_strength"] = tau_given
-    if law is None:     # the caller's tau array: the field keeps the values of the call
-        out["shear_strength"] = _own(out["shear_strength"], shear_strength)
-
+    wanted = _wanted_fields(fields) if fields is not None else ()
     inputs = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
               "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
               "finger": fp.name, "deformation_load": deformation_load,
@@ -485,22 +465,65 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         inputs["shear_strength"] = shear_strength
     else:
         inputs.update(law.parameters())
+    if not shape:
+        return _scalar_result(options, per_point, depth, checked, limits, inputs)
+    size = math.prod(shape)
+    given = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
+             "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
+             "hydration": hydration, "countersurface_modulus": countersurface_modulus}
+    copies = {}
+    if size < 2 * _BLOCK:
+        values = _levels(options, **per_point)
+        out = {k: values[k] for k in _STORED}
+        flags = evaluate_limits(inputs=checked, **_limit_quantities(values, depth, h), **limits)
+        checked_results = False
+    else:
+        out, known, flags, copies = _blocks(options, per_point, shape, size, depth, checked,
+                                            limits, wanted, given)
+        checked_results = True      # in each block, on its fields (evaluate_results)
+    if "shear_strength" not in out:                 # a constant tau: not stored per point
+        out["shear_strength"] = tau_given
+    if law is None:     # the caller's tau array: the field keeps the values of the call
+        out["shear_strength"] = _own(out["shear_strength"], shear_strength)
     shape = flags.shape             # the broadcast shape of every input
     # a small result keeps the derived fields its levels computed (nothing to derive again)
     if not checked_results:
         known = {k: values[k] for k in _DERIVED_FIELDS if k in values}
-    if shape:
-        known = {k: v if np.shape(v) == shape else np.broadcast_to(v, shape)
-                 for k, v in known.items()}
-        out = {k: v if np.shape(v) == shape else np.broadcast_to(v, shape)
-               for k, v in out.items()}
-    else:               # a scalar result's fields are numpy scalars, as those of arrays
-        known = {k: np.float64(v) for k, v in known.items()}
-        out = {k: np.float64(v) for k, v in out.items()}
+    known = {k: v if np.shape(v) == shape else np.broadcast_to(v, shape)
+             for k, v in known.items()}
+    out = {k: v if np.shape(v) == shape else np.broadcast_to(v, shape) for k, v in out.items()}
     known["_results_checked"] = checked_results
     return FingerTextureResult.with_known(
         known, **out, validity_flags=flags, inputs=inputs,
         _sources=_derivation_sources(options, per_point, given, copies))
+
+
+def _scalar_result(options, per_point: dict, depth: float, checked: ChainInputs, limits: dict,
+                   inputs: dict) -> FingerTextureResult:
+    """The result of scalar inputs: the levels in Python floats (:func:`_scalar_levels`), the
+    validity limits and the result checks on those floats, here. The friction coefficient and
+    tau are stored as numpy scalars (as the fields of arrays are arrays); every other value
+    the levels computed is kept, as the float the checks saw, in the result's scratch, and a
+    field is made a numpy scalar from it when first read (``results.ResultMixin``). A copy by
+    ``dataclasses.replace`` has no scratch: its fields follow from its own stored fields."""
+    values = _scalar_levels(options, per_point)
+    flags = evaluate_limits(inputs=checked, **_limit_quantities(values, depth, per_point["h"]),
+                            **limits)
+    flags = evaluate_results(flags, friction_coefficient=values["friction_coefficient"],
+                             friction_force=values["friction_force"],
+                             contact_ratio=values["contact_ratio"],
+                             real_contact_area=values["real_contact_area"])
+    fp, _micro, _law, applied, _at_contact = options
+    sources = {"ridge_area_ratio": fp.ridge_area_ratio, "finger": fp}
+    if applied:
+        sources["deformation_load_ratio"] = 1.0     # Eq 3.9 as printed: F_def = F
+    for key, name in _INPUT_NAMES.items():          # numbers: nothing of the caller's to copy
+        sources[name] = per_point[key]
+    return FingerTextureResult.with_known(
+        {"_scratch": values, "_results_checked": True},
+        friction_coefficient=np.float64(values["friction_coefficient"]),
+        shear_strength=np.float64(values["shear_strength"]), validity_flags=flags,
+        inputs=inputs, _sources=sources)
 
 
 #: The per-point inputs of :func:`_levels` by the names of :data:`RULES`.
