@@ -463,6 +463,51 @@ def test_a_scalar_result_makes_its_fields_numpy_scalars_when_read_and_a_copy_its
     assert twice.contact_ratio == ratio                  # the levels' values follow the inputs
 
 
+@pytest.mark.parametrize("kw", [
+    {"shear_strength": 2e6},
+    {"shear_law": EffectiveLoadFriction(0.3), "deformation_load": "apparent"},
+    {"shear_strength": 2e6, "hydration": 97.0, "asperity_height": 3e-6, "saddle_height": 0.0},
+    {"shear_law": EffectiveLoadFriction(0.3), "countersurface_modulus": 2e7,
+     "shear_strength_at": "contact", "work_of_adhesion": 0.0}])
+def test_plain_numbers_give_the_bits_of_the_checked_path(kw, monkeypatch):
+    """Python floats in range skip ChainInputs (checked by INPUT_RANGES in place); 0-d arrays
+    take the checked path: every field, the flags and the recorded inputs agree, bit for bit."""
+    as_arrays = {k: np.array(v) if type(v) is float else v for k, v in kw.items()}
+    calls = []
+    original = ChainInputs.check
+    monkeypatch.setattr(ChainInputs, "check", lambda self, *a, **k: calls.append(a[1]) or
+                        original(self, *a, **k))
+    for point in ((5e-6, 50e-6, 1.0), (20e-6, 15e-6, 0.3)):    # the second: lambda <= R
+        plain = finger_on_texture(*point, **kw)
+        assert calls == []                                  # the plain path
+        checked = finger_on_texture(*map(np.array, point), **as_arrays)
+        assert "tip_radius" in calls                        # the checked path
+        calls.clear()
+        for key, value in _fields(checked).items():
+            np.testing.assert_array_equal(_fields(plain)[key], value, err_msg=key)
+        assert plain.inputs.keys() == checked.inputs.keys()
+    assert int(finger_on_texture(20e-6, 15e-6, 0.3, **kw).validity_flags) & 8     # lambda <= R
+
+
+def test_plain_numbers_out_of_range_get_the_errors_and_flags_of_the_checked_path():
+    for bad, match in (({"tip_radius": -1e-6}, "tip_radius"), ({"spacing": 0.0}, "spacing"),
+                       ({"loss_fraction": 1.5}, "loss_fraction"),
+                       ({"work_of_adhesion": -0.01}, "work_of_adhesion"),
+                       ({"shear_strength": -1.0}, "shear_strength"),
+                       ({"hydration": -3.0}, "hydration")):
+        args = {"tip_radius": 5e-6, "spacing": 50e-6, "normal_load": 1.0,
+                "shear_strength": 2e6, **bad}
+        with pytest.raises(InputError, match=match):
+            finger_on_texture(**args)
+    with pytest.raises(InputError, match="exactly one"):
+        finger_on_texture(5e-6, 50e-6, 1.0)
+    with pytest.raises(InputError, match="deformation_load"):
+        finger_on_texture(5e-6, 50e-6, 1.0, shear_strength=2e6, deformation_load="total")
+    for value in (np.nan, np.inf):          # not finite: flagged by name, as for an array
+        res = finger_on_texture(5e-6, 50e-6, value, shear_strength=2e6)
+        assert not res.valid and any("normal_load is not finite" in w for w in res.warnings)
+
+
 # -- the scalar predict's fast paths -----------------------------------------------------------
 
 def test_predict_with_floats_equals_predict_through_arrays_and_quantities():

@@ -163,10 +163,16 @@ class ResultMixin:
         scratch = own.get("_scratch")
         if scratch is None:
             scratch = own["_scratch"] = {}
+        shape = np.shape(own.get("validity_flags"))
+        if not shape and name in scratch:
+            # a scalar result whose chain kept the floats it computed: every derived field
+            # among them made a numpy scalar at once (one array), as the stored fields are
+            names = [k for k in _derived_fields(type(self)) if k in scratch and k not in own]
+            own.update(zip(names, np.array([scratch[k] for k in names], dtype=float), strict=True))
+            return own[name]
         with validated():       # from checked inputs and the chain's own results
             value = resolve_derived(name, _Known(own, own.get("_sources") or {}, scratch),
                                     rules)
-        shape = np.shape(own.get("validity_flags"))
         if not shape:
             value = np.float64(value)       # a numpy scalar, as the stored fields are
         elif np.shape(value) != shape:

@@ -65,6 +65,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import operator
+import sys
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -81,8 +82,8 @@ from ..units import InputError, check_array, validated
 from ..validity import ChainInputs, add_limits, broadcast_shape, evaluate_limits, evaluate_results
 
 __all__ = ["DEFAULT_LOSS_FRACTION", "DEFAULT_WORK_OF_ADHESION", "FingerTextureResult",
-           "contact_ratio_closed_form", "finger_on_texture", "fingerpad_inputs",
-           "relative_indentation_closed_form"]
+           "INPUT_RANGES", "contact_ratio_closed_form", "finger_on_texture",
+           "fingerpad_inputs", "relative_indentation_closed_form"]
 
 #: Viscoelastic loss fraction of the (slightly hydrated) fingerpad, Thesis Ch 4.2 / Paper C Sec 4.
 DEFAULT_LOSS_FRACTION = 0.55
@@ -297,6 +298,41 @@ _DERIVED_FIELDS = tuple(f.name for f in dataclasses.fields(FingerTextureResult)
                         if f.metadata.get("derived"))
 
 
+#: The ranges of the fingerpad chains' numeric inputs (Paper C Table 3: R, lambda, F > 0,
+#: W12 >= 0, 0 <= beta <= 1, tau >= 0; a Corneometer reading >= 0; Eq 2.7's countersurface
+#: modulus > 0): name -> (unit, minimum, maximum, minimum allowed), what
+#: ``ChainInputs.check`` tests and the plain-number path of :func:`finger_on_texture` too.
+INPUT_RANGES = {
+    "tip_radius": ("m", 0.0, None, False),
+    "spacing": ("m", 0.0, None, False),
+    "normal_load": ("N", 0.0, None, False),
+    "work_of_adhesion": ("N/m", 0.0, None, True),
+    "loss_fraction": ("", 0.0, 1.0, True),
+    "shear_strength": ("Pa", 0.0, None, True),
+    "hydration": ("AU", 0.0, None, True),
+    "countersurface_modulus": ("Pa", 0.0, None, False),
+}
+
+
+def _check(checked: ChainInputs, value, name: str):
+    """``value`` checked into ``checked`` with the range of :data:`INPUT_RANGES`."""
+    unit, minimum, maximum, min_inclusive = INPUT_RANGES[name]
+    return checked.check(value, name, unit, minimum=minimum, maximum=maximum,
+                         min_inclusive=min_inclusive)
+
+
+def _check_options(shear_strength, shear_law, shear_strength_at: str, deformation_load: str):
+    """The options both fingerpad chains take: one of tau and a law, and the two names."""
+    if (shear_strength is None) == (shear_law is None):
+        raise InputError("give exactly one of shear_strength [Pa] and shear_law")
+    if shear_strength_at not in ("reference", "contact"):
+        raise InputError(f"shear_strength_at = {shear_strength_at!r} is unknown: expected "
+                         f"'reference' or 'contact'")
+    if deformation_load not in ("applied", "apparent"):
+        raise InputError(f"deformation_load = {deformation_load!r} is unknown: expected "
+                         f"'applied' or 'apparent'")
+
+
 def fingerpad_inputs(checked: ChainInputs, work_of_adhesion, loss_fraction, shear_strength,
                      shear_law, hydration, countersurface_modulus, shear_strength_at: str,
                      deformation_load: str):
@@ -329,27 +365,18 @@ def fingerpad_inputs(checked: ChainInputs, work_of_adhesion, loss_fraction, shea
     tuple
         (W12, beta, tau or None, reading or None, countersurface modulus or None), in SI.
     """
-    w = checked.check(work_of_adhesion, "work_of_adhesion", "N/m", min_inclusive=True)
-    beta = checked.check(loss_fraction, "loss_fraction", "", minimum=0.0, maximum=1.0,
-                         min_inclusive=True)
-    if (shear_strength is None) == (shear_law is None):
-        raise InputError("give exactly one of shear_strength [Pa] and shear_law")
-    if shear_strength_at not in ("reference", "contact"):
-        raise InputError(f"shear_strength_at = {shear_strength_at!r} is unknown: expected "
-                         f"'reference' or 'contact'")
-    if deformation_load not in ("applied", "apparent"):
-        raise InputError(f"deformation_load = {deformation_load!r} is unknown: expected "
-                         f"'applied' or 'apparent'")
-    h = None if hydration is None else checked.check(hydration, "hydration", "AU",
-                                                     min_inclusive=True)
+    w = _check(checked, work_of_adhesion, "work_of_adhesion")
+    beta = _check(checked, loss_fraction, "loss_fraction")
+    _check_options(shear_strength, shear_law, shear_strength_at, deformation_load)
+    h = None if hydration is None else _check(checked, hydration, "hydration")
     e_cs = None
     if countersurface_modulus is not None:      # +inf marks a rigid element (Eq 2.7's limit)
         cs = np.asarray(countersurface_modulus, dtype=float)
         rigid = np.isposinf(cs)
-        e_cs = np.where(rigid, np.inf, checked.check(np.where(rigid, 1.0, cs),
-                                                     "countersurface_modulus", "Pa"))
-    tau = None if shear_law is not None else checked.check(
-        shear_strength, "shear_strength", "Pa", min_inclusive=True)   # a law's tau follows F
+        e_cs = np.where(rigid, np.inf, _check(checked, np.where(rigid, 1.0, cs),
+                                              "countersurface_modulus"))
+    tau = None if shear_law is not None else _check(
+        checked, shear_strength, "shear_strength")      # a law's tau follows F
     return w, beta, tau, h, e_cs
 
 
@@ -425,16 +452,30 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     FingerTextureResult
     """
     fp = resolve_finger(finger)
+    law = shear_law
+    _check_options(shear_strength, law, shear_strength_at, deformation_load)
+    options = (fp, fp.micro_law, law, deformation_load == "applied",
+               shear_strength_at == "contact")
+    inputs = _recorded_inputs(fp, law, deformation_load, shear_strength_at,
+                              (tip_radius, spacing, normal_load, work_of_adhesion,
+                               loss_fraction), hydration, countersurface_modulus,
+                              shear_strength)
+    plain = _plain_point(tip_radius, spacing, normal_load, work_of_adhesion, loss_fraction,
+                         shear_strength, hydration, countersurface_modulus)
+    if plain is not None and fields is None and type(asperity_height) is float \
+            and type(saddle_height) is float:
+        # plain numbers in range: checked here, computed in floats (no numpy at the boundary)
+        return _scalar_result(options, plain, asperity_height - saddle_height, None,
+                              _limit_values(fp, plain["h"]), inputs)
     # the boundary: each input checked once (range; non-finite elements made NaN and recorded
     # for the flags); the level functions below trust them (units.validated)
     checked = ChainInputs()
-    r = checked.check(tip_radius, "tip_radius", "m")
-    lam = checked.check(spacing, "spacing", "m")
-    f = checked.check(normal_load, "normal_load", "N")
+    r = _check(checked, tip_radius, "tip_radius")
+    lam = _check(checked, spacing, "spacing")
+    f = _check(checked, normal_load, "normal_load")
     w, beta, tau_given, h, e_cs = fingerpad_inputs(
         checked, work_of_adhesion, loss_fraction, shear_strength, shear_law, hydration,
         countersurface_modulus, shear_strength_at, deformation_load)
-    law = shear_law
     if isinstance(asperity_height, float) and isinstance(saddle_height, float):
         depth = asperity_height - saddle_height
     else:
@@ -444,27 +485,10 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
 
     per_point = {"r": r, "lam": lam, "f": f, "w": w, "beta": beta, "tau": tau_given, "h": h,
                  "e_cs": e_cs}
-    options = (fp, fp.micro_law, law, deformation_load == "applied",
-               shear_strength_at == "contact")
     shape = broadcast_shape([() if isinstance(depth, float) else np.shape(depth)]
                             + [v.shape for v in per_point.values() if v is not None])
-    limits = {"ridge_width": 2.0 * fp.ridge_half_width}
-    if h is not None:
-        limits["hydration_range"] = HYDRATION_DATA_RANGE
+    limits = _limit_values(fp, h)
     wanted = _wanted_fields(fields) if fields is not None else ()
-    inputs = {"tip_radius": tip_radius, "spacing": spacing, "normal_load": normal_load,
-              "work_of_adhesion": work_of_adhesion, "loss_fraction": loss_fraction,
-              "finger": fp.name, "deformation_load": deformation_load,
-              "shear_strength_at": shear_strength_at,
-              "shear_law": "constant" if law is None else law.name}
-    if hydration is not None:
-        inputs["hydration"] = hydration
-    if countersurface_modulus is not None:
-        inputs["countersurface_modulus"] = countersurface_modulus
-    if law is None:
-        inputs["shear_strength"] = shear_strength
-    else:
-        inputs.update(law.parameters())
     if not shape:
         return _scalar_result(options, per_point, depth, checked, limits, inputs)
     size = math.prod(shape)
@@ -498,15 +522,65 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
         _sources=_derivation_sources(options, per_point, given, copies))
 
 
-def _scalar_result(options, per_point: dict, depth: float, checked: ChainInputs, limits: dict,
-                   inputs: dict) -> FingerTextureResult:
+def _recorded_inputs(fp: Fingerpad, law, deformation_load: str, shear_strength_at: str,
+                     point: tuple, hydration, countersurface_modulus, shear_strength) -> dict:
+    """The inputs a result records (``result.inputs``): the caller's values as given (``point``:
+    R, lambda, F, W12, beta), the finger's name, the options, and the law's name and
+    parameters (or the constant tau)."""
+    r, lam, f, w, beta = point
+    inputs = {"tip_radius": r, "spacing": lam, "normal_load": f, "work_of_adhesion": w,
+              "loss_fraction": beta, "finger": fp.name, "deformation_load": deformation_load,
+              "shear_strength_at": shear_strength_at,
+              "shear_law": "constant" if law is None else law.name}
+    if hydration is not None:
+        inputs["hydration"] = hydration
+    if countersurface_modulus is not None:
+        inputs["countersurface_modulus"] = countersurface_modulus
+    if law is None:
+        inputs["shear_strength"] = shear_strength
+    else:
+        inputs.update(law.parameters())
+    return inputs
+
+
+def _plain_point(tip_radius, spacing, normal_load, work_of_adhesion, loss_fraction,
+                 shear_strength, hydration, countersurface_modulus) -> dict | None:
+    """The inputs as the levels take them (:func:`_levels`) when every one given is a Python
+    float inside its range (:data:`INPUT_RANGES`; tau, the reading and the countersurface may
+    be None), else None: the general path then checks them, and says what is wrong."""
+    point = {"r": tip_radius, "lam": spacing, "f": normal_load, "w": work_of_adhesion,
+             "beta": loss_fraction, "tau": shear_strength, "h": hydration,
+             "e_cs": countersurface_modulus}
+    for key, value in point.items():
+        if type(value) is not float:
+            if value is None and key in _OPTIONAL:
+                continue
+            return None
+        minimum, maximum, min_inclusive = _POINT_RANGES[key]
+        if not (value >= minimum if min_inclusive else value > minimum) or value > maximum:
+            return None
+    return point
+
+
+def _limit_values(fp: Fingerpad, hydration) -> dict:
+    """The constants the validity limits compare with: the ridge width 2 a1, and the range of
+    the hydration data when a reading is given."""
+    limits = {"ridge_width": 2.0 * fp.ridge_half_width}
+    if hydration is not None:
+        limits["hydration_range"] = HYDRATION_DATA_RANGE
+    return limits
+
+
+def _scalar_result(options, per_point: dict, depth: float, checked: ChainInputs | None,
+                   limits: dict, inputs: dict) -> FingerTextureResult:
     """The result of scalar inputs: the levels in Python floats (:func:`_scalar_levels`), the
     validity limits and the result checks on those floats, here. The friction coefficient and
     tau are stored as numpy scalars (as the fields of arrays are arrays); every other value
     the levels computed is kept, as the float the checks saw, in the result's scratch, and a
     field is made a numpy scalar from it when first read (``results.ResultMixin``). A copy by
-    ``dataclasses.replace`` has no scratch: its fields follow from its own stored fields."""
-    values = _scalar_levels(options, per_point)
+    ``dataclasses.replace`` has no scratch: its fields follow from its own stored fields.
+    ``checked`` is None for plain numbers in range (they have no non-finite element)."""
+    values = _scalar_levels(options, per_point, plain=checked is None)
     flags = evaluate_limits(inputs=checked, **_limit_quantities(values, depth, per_point["h"]),
                             **limits)
     flags = evaluate_results(flags, friction_coefficient=values["friction_coefficient"],
@@ -530,6 +604,15 @@ def _scalar_result(options, per_point: dict, depth: float, checked: ChainInputs,
 _INPUT_NAMES = {"r": "tip_radius", "lam": "spacing", "f": "normal_load",
                 "w": "work_of_adhesion", "beta": "loss_fraction", "h": "hydration",
                 "e_cs": "countersurface_modulus"}
+#: :data:`INPUT_RANGES` by those keys (and tau's), for :func:`_plain_point`: (minimum,
+#: maximum, minimum allowed), the maximum finite (an infinite input takes the general path).
+_POINT_RANGES = {key: (minimum, sys.float_info.max if maximum is None else maximum,
+                       min_inclusive)
+                 for key in (*_INPUT_NAMES, "tau")
+                 for _unit, minimum, maximum, min_inclusive
+                 in [INPUT_RANGES[_INPUT_NAMES.get(key, "shear_strength")]]}
+#: The per-point inputs that may be absent (None).
+_OPTIONAL = frozenset({"tau", "h", "e_cs"})
 
 
 def _derivation_sources(options, per_point: dict, given: dict, copies: dict) -> dict:
@@ -563,7 +646,7 @@ def _own(value, original):
     return value.copy() if _shares(value, original) else value
 
 
-def _scalar_levels(options, per_point: dict) -> dict:
+def _scalar_levels(options, per_point: dict, plain: bool = False) -> dict:
     """:func:`_levels` for scalar inputs, in Python floats: the same level functions, which
     compute plain floats with Python's arithmetic (and ``math``) where numpy's functions on
     0-d values would cost a microsecond each (``units.check_array`` inside ``validated``
@@ -571,14 +654,17 @@ def _scalar_levels(options, per_point: dict) -> dict:
     vectorised ``power`` and libm's ``pow`` round differently in about 5% of cases).
 
     Where a float operation fails (an overflow that numpy would give as inf, a division by
-    zero) the levels run again on numpy scalars, whose inf and NaN the flags then mark."""
-    plain = {k: v if v is None else float(v) for k, v in per_point.items()}
+    zero) the levels run again on numpy scalars, whose inf and NaN the flags then mark.
+    ``plain``: the inputs are Python floats already (:func:`_plain_point`)."""
+    floats = per_point if plain else {k: v if v is None or type(v) is float else float(v)
+                                      for k, v in per_point.items()}
     try:
-        values = _levels(options, **plain)
+        values = _levels(options, **floats)
     except (OverflowError, ZeroDivisionError, ValueError):
-        return _levels(options, **per_point)
-    if type(values["friction_coefficient"]) is complex:     # not for inputs in range
-        return _levels(options, **per_point)
+        values = None
+    if values is None or type(values["friction_coefficient"]) is complex:   # not in range
+        numeric = {k: np.float64(v) if type(v) is float else v for k, v in per_point.items()}
+        return _levels(options, **numeric)
     return values
 
 
