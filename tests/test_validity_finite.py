@@ -285,6 +285,35 @@ def test_add_limits_ors_the_bits_in_place_as_evaluate_limits_gives_them():
         add_limits(np.zeros(3, np.int64), relative_indentation=np.full(50, 0.1))
 
 
+def test_add_limits_on_a_block_finds_what_evaluate_limits_finds():
+    """A chain's block (float64 arrays of the flags' shape, numbers for the references) takes
+    add_limits' plan of one reduction per limit; evaluate_limits the general path: the same
+    bits, with NaN elements, NaN and float references, an array reference and a range."""
+    from tactile_friction.validity import add_limits
+
+    rng = np.random.default_rng(8)
+    n = 400
+    q = {"contact_ratio": rng.uniform(0.0, 1.2, n),
+         "relative_indentation": rng.uniform(0.0, 1.1, n),
+         "indentation_over_radius": rng.uniform(0.0, 0.03, n),
+         "spacing": rng.uniform(1e-6, 1e-4, n), "tip_radius": rng.uniform(1e-6, 5e-5, n),
+         "ridge_width": 9e-5, "asperity_indentation": rng.uniform(0.0, 4e-6, n),
+         "fingerpad_load": rng.uniform(0.1, 60.0, n),
+         "hydration": rng.uniform(20.0, 130.0, n), "hydration_range": (34.0, 116.0)}
+    for key in ("contact_ratio", "spacing", "hydration"):
+        q[key][rng.integers(0, n, 20)] = np.nan
+    for depth in (np.nan, 2e-6):            # an unknown saddle depth flags nothing
+        flags = np.zeros(n, np.int64)
+        add_limits(flags, **q, saddle_depth=depth)
+        want = evaluate_limits(**q, saddle_depth=depth)
+        np.testing.assert_array_equal(flags, want)
+        assert len(np.unique(want)) > 8                 # many combinations of bits
+    quiet = {"contact_ratio": np.full(n, 0.1), "relative_indentation": np.full(n, 0.1)}
+    flags = np.zeros(n, np.int64)
+    add_limits(flags, **quiet)
+    assert not flags.any()
+
+
 def test_add_limits_ors_high_bits_and_non_finite_inputs_as_evaluate_limits_gives_them():
     """The narrow masks OR-ed in keep every bit: the fingerpad-load limit (bit 2^56, a uint64
     mask) and the named non-finite inputs (uint32), with a flag array of a wider shape."""

@@ -458,7 +458,12 @@ def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
                         f"{type(flags).__name__}")
     if not flags.flags.writeable:
         raise ValueError("add_limits: flags is read-only (the bits are OR-ed into it)")
-    shape, hits = _limit_hits(_applicable(frozenset(quantities)), inputs, quantities)
+    plan = _applicable(frozenset(quantities))
+    hits = None if inputs else _block_hits(_array_plan(plan), quantities, flags.shape)
+    if hits is not None:        # arrays of the flags' shape (a chain's block) and numbers
+        shape = flags.shape
+    else:
+        shape, hits = _limit_hits(plan, inputs, quantities)
     if hits:            # OR-ed in from the narrow mask (no int64 temporary)
         mask = _combine(shape, hits, widen=False)
         np.bitwise_or(flags, mask.view(np.int64) if mask.dtype == np.uint64 else mask,
@@ -467,6 +472,55 @@ def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
         raise ValueError(f"add_limits: flags of shape {flags.shape} cannot hold the limits "
                          f"of shape {shape}")
     return flags
+
+
+@functools.lru_cache(maxsize=64)
+def _array_plan(plan: tuple) -> tuple:
+    """``plan`` (limits of :data:`LIMITS`) as (bit, argument, reference or None, value,
+    comparison on numbers, the same as a ufunc, the reduction whose extreme decides) tuples
+    (the comparison None for ``outside``), made once per plan, for :func:`_block_hits`."""
+    return tuple((lim.bit, lim.argument, lim.reference or None, lim.value,
+                  _SCALAR_COMPARISONS.get(lim.comparison), COMPARISONS[lim.comparison],
+                  np.fmax if lim.comparison in (">", ">=") else np.fmin)
+                 for lim in plan)
+
+
+def _block_hits(plan: tuple, quantities: dict, shape: tuple) -> list | None:
+    """The (bits, where) of :func:`_limit_hits` for quantities that are float64 arrays of
+    ``shape`` (or numbers where a limit compares with one), as :func:`_violated` finds them:
+    against a number, the extreme element (NaN ignored) says in one reduction whether any
+    element violates the limit; against an array, one comparison; a comparison with NaN is
+    False. None when a quantity is anything else (the general path then takes it)."""
+    hits = []
+    for bit, argument, reference, value, compare, ufunc, extreme_of in plan:
+        q = quantities[argument]
+        if type(q) is not np.ndarray or q.dtype != np.float64 or q.shape != shape \
+                or not q.size:
+            return None
+        if compare is None:                     # outside a (low, high) range
+            low, high = quantities[reference]
+            where = (q < low) | (q > high)
+        else:
+            bound = value
+            if reference is not None:
+                ref = quantities[reference]
+                if isinstance(ref, float):
+                    if ref != ref:
+                        continue                # NaN: unknown, no flag (the input is flagged)
+                    bound = ref if value == 1.0 else value * ref
+                elif type(ref) is np.ndarray and ref.shape == shape:
+                    where = ufunc(q, ref if value == 1.0 else value * ref)
+                    if where.any():
+                        hits.append((bit, where))
+                    continue
+                else:
+                    return None
+            if not compare(extreme_of.reduce(q, axis=None), bound):
+                continue                        # the extreme is inside: none violates
+            where = ufunc(q, bound)
+        if where.any():
+            hits.append((bit, where))
+    return hits
 
 
 def _limit_hits(plan: tuple, inputs, quantities: dict) -> tuple:

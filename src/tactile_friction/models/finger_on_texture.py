@@ -799,9 +799,8 @@ def _levels(options, r, lam, f, w, beta, tau, h, e_cs) -> dict:
             a_i = _asperity_contact_radius(r, f_app_i, fp, h, e_cs)
         f_app = n * f_app_i
         real_area = _spots_area(n, a_i)                       # N circular spots
-        if law is None:
-            if np.shape(tau) != np.shape(a_i):
-                tau = np.broadcast_to(tau, np.broadcast_shapes(np.shape(tau), np.shape(a_i)))
+        if law is None:         # a constant tau as given (a number or an array): broadcast by
+            pass                # the products, and the stored field by the caller
         elif at_contact or a_i is a_ref:
             tau = law.evaluate(real_area, f, adhesive_load=f_app)
         else:   # the interface's tau of the calibrated contact (finger's own SC, rigid surface)
