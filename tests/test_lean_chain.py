@@ -508,6 +508,53 @@ def test_plain_numbers_out_of_range_get_the_errors_and_flags_of_the_checked_path
         assert not res.valid and any("normal_load is not finite" in w for w in res.warnings)
 
 
+def test_a_copy_keeps_the_stored_series_contact_radius_and_a_scalar_copy_derives_as_numpy():
+    """Found in review: a copy by replace derived the series contact radius again over the
+    whole array (other bits than the blocks' checks saw), and a scalar copy derived in floats
+    where the levels had fallen back on numpy (an OverflowError)."""
+    rng = np.random.default_rng(3)
+    n = 2 * BLOCK
+    f = rng.uniform(0.05, 5.0, n)           # data where the whole-array solve moves some bits
+    kw = {"shear_strength": 1e5, "hydration": 80.0,
+          "countersurface_modulus": rng.uniform(1e5, 1e9, n)}
+    res = finger_on_texture(5e-6, 3e-5, f, **kw)
+    copy = dataclasses.replace(res, friction_coefficient=res.friction_coefficient.copy())
+    for key in ("ridge_contact_area", "asperity_contact_radius", "contact_ratio"):
+        np.testing.assert_array_equal(getattr(copy, key), getattr(res, key), err_msg=key)
+    np.testing.assert_array_equal(copy.validity_flags, res.validity_flags)
+    with np.errstate(all="ignore"):
+        huge = finger_on_texture(5e-6, 1e200, 0.7, shear_strength=1e5)     # overflows in floats
+        twin = dataclasses.replace(huge, friction_coefficient=huge.friction_coefficient)
+        assert not twin.valid and np.isnan(twin.contact_ratio) == np.isnan(huge.contact_ratio)
+
+
+def test_range_errors_come_before_the_options_errors_and_fields_are_not_doubled():
+    with pytest.raises(InputError, match="tip_radius"):         # not "exactly one"
+        finger_on_texture(-1.0, 3e-5, 1.0)
+    with pytest.raises(InputError, match="work_of_adhesion"):
+        finger_on_texture(5e-6, 3e-5, 1.0, work_of_adhesion=-1.0, shear_strength=1e5,
+                          shear_strength_at="bad")
+    n = 2 * BLOCK + 1
+    r, lam, f = _points(n, seed=2)
+    every = finger_on_texture(r, lam, f, shear_strength=1e5, hydration=80.0, fields="all")
+    rows = every.friction_coefficient.base
+    assert rows.shape[0] == 1 + len(chain_module._DERIVED_FIELDS)   # mu and each field once
+
+
+def test_a_derived_field_at_one_load_is_a_view_whichever_is_read_first():
+    n = 2 * BLOCK + 1
+    r = np.linspace(2e-6, 2e-5, n)
+    views = []
+    for order in (("ridge_contact_area", "apparent_contact_area"),
+                  ("apparent_contact_area", "ridge_contact_area")):
+        res = finger_on_texture(r, 3e-5, 0.7, shear_strength=1e5)
+        got = {k: getattr(res, k) for k in order}
+        views.append({k: (v.strides, v.flags.writeable) for k, v in got.items()})
+        assert got["ridge_contact_area"].shape == (n,)
+    assert views[0] == views[1] == {"ridge_contact_area": ((0,), False),
+                                    "apparent_contact_area": ((0,), False)}
+
+
 # -- the scalar predict's fast paths -----------------------------------------------------------
 
 def test_predict_with_floats_equals_predict_through_arrays_and_quantities():

@@ -367,8 +367,10 @@ def _finish(result, st: _Settled):
         result.inputs["calibration"] = cal.provenance
         metal = {"rigid", "stainless steel"}
         if cs.name != cal.countersurface and not {cs.name, cal.countersurface} <= metal:
-            # the calibrated interface on another material: a caution, per result
-            result = dataclasses.replace(result, validity_flags=np.asarray(
+            # the calibrated interface on another material: a caution, per result, set on
+            # the chain's own new result (a copy would make its result checks again, and
+            # derive the fields they read)
+            object.__setattr__(result, "validity_flags", np.asarray(
                 result.validity_flags) | evaluate_limits(countersurface_mismatch=1.0))
     return result
 

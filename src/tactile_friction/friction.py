@@ -439,10 +439,10 @@ class EffectiveLoadFriction(ShearLaw):
         f_app = _needs_adhesive_load(self, adhesive_load)
         area = np.asarray(real_contact_area, dtype=float)
         shape = np.broadcast_shapes(area.shape, np.shape(normal_load), f_app.shape)
-        if area.size and np.fmin.reduce(area, axis=None) > 0.0:    # no empty spot: a quotient
-            return np.broadcast_to(self.adhesion_coefficient * f_app / area, shape)
         with np.errstate(divide="ignore", invalid="ignore"):
             tau = self.adhesion_coefficient * f_app / area
+        if area.size and np.fmin.reduce(area, axis=None) > 0.0:    # no empty spot: a quotient
+            return np.broadcast_to(tau, shape)
         return np.broadcast_to(np.where((area == 0) & (f_app == 0), 0.0, tau), shape)
 
 

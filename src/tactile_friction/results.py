@@ -37,13 +37,13 @@ def quantity_field(unit: str, doc: str = "", default=_NO_DEFAULT):
 def derived_field(unit: str, doc: str = ""):
     """A dataclass field computed from the others on first access (and then kept).
 
-    A large chain result stores the fields that need its levels (a power, a square root) and
-    derives those that are one or two operations on them (a ratio, a product), when they are
-    read: a result over 10^6 points then writes half the arrays to memory, and a caller that
-    reads a few fields (``sweep``) pays for those only. The field is listed by
-    ``dataclasses.fields`` with its unit, read like any other (``to_dict``, ``getattr``), and
-    not an ``__init__`` argument; the class states how it is computed in ``DERIVED``
-    (see :func:`resolve_derived`).
+    A large chain result stores the few fields the others follow from (the fingerpad chain:
+    its friction coefficient) and derives the others from them and its inputs when they are
+    read, by the chain's own functions: a result over 10^6 points then writes one array to
+    memory instead of sixteen, and a caller that reads a few fields pays for those only. The
+    field is listed by ``dataclasses.fields`` with its unit, read like any other
+    (``to_dict``, ``getattr``), and not an ``__init__`` argument; the class states how it is
+    computed in ``DERIVED`` (see :func:`resolve_derived`).
 
     Parameters
     ----------
@@ -101,10 +101,13 @@ class _Known:
         self.own, self.sources, self.scratch = own, sources, scratch
 
     def __getitem__(self, name):
-        if name in self.own:
-            return self.own[name]
+        # the scratch first: it holds a value in the shape it was computed in (a number
+        # where the result's field is its broadcast view), so a field read later computes
+        # in that shape too, whichever was read first
         if name in self.scratch:
             return self.scratch[name]
+        if name in self.own:
+            return self.own[name]
         return self.sources[name]
 
     def __setitem__(self, name, value):

@@ -58,7 +58,12 @@ from ..skin.hydration import HYDRATION_DATA_RANGE, micro_modulus_factor
 from ..surface.summits import SummitPopulation, find_summits, summit_scale_ladder
 from ..units import InputError
 from ..validity import ChainInputs, evaluate_limits
-from .finger_on_texture import DEFAULT_LOSS_FRACTION, DEFAULT_WORK_OF_ADHESION, fingerpad_inputs
+from .finger_on_texture import (
+    DEFAULT_LOSS_FRACTION,
+    DEFAULT_WORK_OF_ADHESION,
+    check_input,
+    fingerpad_inputs,
+)
 
 __all__ = ["REPRESENTATIVE_PATCH", "FingerSurfaceResult", "SummitLadder", "finger_on_surface",
            "solve_summit_contact"]
@@ -285,7 +290,7 @@ def finger_on_surface(surface, normal_load, *, work_of_adhesion=DEFAULT_WORK_OF_
     patch = ladder.patch
     fp = resolve_finger(finger)
     checked = ChainInputs()
-    f = checked.check(normal_load, "normal_load", "N")
+    f = check_input(checked, normal_load, "normal_load")
     w, beta, tau_in, h, e_cs = fingerpad_inputs(
         checked, work_of_adhesion, loss_fraction, shear_strength, shear_law, hydration,
         countersurface_modulus, shear_strength_at, deformation_load)

@@ -21,18 +21,18 @@ the function that holds its equation:
    ``friction.adhesion_friction_force`` and ``friction.deformation_friction_force``);
 7. validity: ``validity.evaluate_limits``, once.
 
-Each input is checked once, at the boundary (``validity.ChainInputs``: its range, and where it
-is not finite, which the flags then read without looking at the input again); the level
+Each input is checked once, at the boundary (``validity.ChainInputs``: its range, and where
+it is not finite, which the flags then read without looking at the input again); the level
 functions are called inside ``units.validated``, so that they do not check the inputs, or the
 values derived from them, again. Large inputs go through the levels in blocks of ``_BLOCK``
 points (each level function once per block, its intermediate arrays in the processor's
 cache), each block's validity limits and result checks made there; only the friction
-coefficient (and tau of a law, and the series contact radius that iterates: ``_kept``) is
-written out, with copies of the caller's input arrays in another allocation, and the other
-fields are derived from them when first read (:data:`RULES`; ``fields=`` computes them with
-the levels instead). Closed forms give each element the same bits in a block as over the whole
-array, so a field derived later has the bits the checks saw. Scalar inputs compute in Python
-floats.
+coefficient (and tau of a law; a_i, and A1 with a countersurface, where the series contact
+radius iterates: ``_kept``) is written out, with copies of the caller's input arrays in
+another allocation, and the other fields are derived from them when first read
+(:data:`RULES`; ``fields=`` computes them with the levels instead). Closed forms give each
+element the same bits in a block as over the whole array, so a field derived later has the
+bits the checks saw. Scalar inputs compute in Python floats.
 
 Hydration and soft countersurfaces (docs/hydration.md): a Corneometer reading ``hydration``
 scales the stratum-corneum coefficient C_i by :func:`tactile_friction.skin.hydration.
@@ -66,6 +66,7 @@ import dataclasses
 import math
 import operator
 import sys
+import types
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -82,8 +83,8 @@ from ..units import InputError, check_array, validated
 from ..validity import ChainInputs, add_limits, broadcast_shape, evaluate_limits, evaluate_results
 
 __all__ = ["DEFAULT_LOSS_FRACTION", "DEFAULT_WORK_OF_ADHESION", "FingerTextureResult",
-           "INPUT_RANGES", "contact_ratio_closed_form", "finger_on_texture",
-           "fingerpad_inputs", "relative_indentation_closed_form"]
+           "INPUT_RANGES", "check_input", "contact_ratio_closed_form",
+           "finger_on_texture", "fingerpad_inputs", "relative_indentation_closed_form"]
 
 #: Viscoelastic loss fraction of the (slightly hydrated) fingerpad, Thesis Ch 4.2 / Paper C Sec 4.
 DEFAULT_LOSS_FRACTION = 0.55
@@ -259,10 +260,12 @@ class FingerTextureResult(ResultMixin):
     """Result of :func:`finger_on_texture`; every field is an array broadcast over the inputs.
 
     Field units are in ``FingerTextureResult.units()``; names match the JSON keys of
-    ``tactile predict``. A large result stores the friction coefficient (and tau of a law,
-    and the series contact radius of a softened or compliant contact); the others follow from
-    it and the inputs (:data:`RULES`) and are computed when first read
-    (``results.derived_field``). A small one keeps every field its levels computed.
+    ``tactile predict``. A large result stores the friction coefficient (and tau of a law;
+    a_i of a softened or compliant contact, and A1 with a countersurface, where the series
+    contact radius iterates); the others follow from it and the inputs (:data:`RULES`) and are
+    computed when first read (``results.derived_field``). A small one keeps every field its
+    levels computed; a scalar one as the floats its levels computed, made numpy scalars at the
+    first read.
     """
 
     DERIVED = RULES
@@ -300,9 +303,10 @@ _DERIVED_FIELDS = tuple(f.name for f in dataclasses.fields(FingerTextureResult)
 
 #: The ranges of the fingerpad chains' numeric inputs (Paper C Table 3: R, lambda, F > 0,
 #: W12 >= 0, 0 <= beta <= 1, tau >= 0; a Corneometer reading >= 0; Eq 2.7's countersurface
-#: modulus > 0): name -> (unit, minimum, maximum, minimum allowed), what
-#: ``ChainInputs.check`` tests and the plain-number path of :func:`finger_on_texture` too.
-INPUT_RANGES = {
+#: modulus > 0): name -> (unit, minimum, maximum, minimum allowed). Both chains check their
+#: inputs with these (``ChainInputs.check`` given them by :func:`check_input`), and so does
+#: the plain-number path of :func:`finger_on_texture`. Read-only.
+INPUT_RANGES = types.MappingProxyType({
     "tip_radius": ("m", 0.0, None, False),
     "spacing": ("m", 0.0, None, False),
     "normal_load": ("N", 0.0, None, False),
@@ -311,11 +315,22 @@ INPUT_RANGES = {
     "shear_strength": ("Pa", 0.0, None, True),
     "hydration": ("AU", 0.0, None, True),
     "countersurface_modulus": ("Pa", 0.0, None, False),
-}
+})
 
 
-def _check(checked: ChainInputs, value, name: str):
-    """``value`` checked into ``checked`` with the range of :data:`INPUT_RANGES`."""
+def check_input(checked: ChainInputs, value, name: str):
+    """``value`` checked into ``checked`` (``ChainInputs.check``) with its range of
+    :data:`INPUT_RANGES` (Paper C Table 3; Eq 2.7 for the countersurface modulus).
+
+    Parameters
+    ----------
+    checked : ChainInputs
+        The chain's checked inputs.
+    value : array_like
+        The input, in SI.
+    name : str
+        Its name, a key of :data:`INPUT_RANGES`.
+    """
     unit, minimum, maximum, min_inclusive = INPUT_RANGES[name]
     return checked.check(value, name, unit, minimum=minimum, maximum=maximum,
                          min_inclusive=min_inclusive)
@@ -365,17 +380,17 @@ def fingerpad_inputs(checked: ChainInputs, work_of_adhesion, loss_fraction, shea
     tuple
         (W12, beta, tau or None, reading or None, countersurface modulus or None), in SI.
     """
-    w = _check(checked, work_of_adhesion, "work_of_adhesion")
-    beta = _check(checked, loss_fraction, "loss_fraction")
+    w = check_input(checked, work_of_adhesion, "work_of_adhesion")
+    beta = check_input(checked, loss_fraction, "loss_fraction")
     _check_options(shear_strength, shear_law, shear_strength_at, deformation_load)
-    h = None if hydration is None else _check(checked, hydration, "hydration")
+    h = None if hydration is None else check_input(checked, hydration, "hydration")
     e_cs = None
     if countersurface_modulus is not None:      # +inf marks a rigid element (Eq 2.7's limit)
         cs = np.asarray(countersurface_modulus, dtype=float)
         rigid = np.isposinf(cs)
-        e_cs = np.where(rigid, np.inf, _check(checked, np.where(rigid, 1.0, cs),
+        e_cs = np.where(rigid, np.inf, check_input(checked, np.where(rigid, 1.0, cs),
                                               "countersurface_modulus"))
-    tau = None if shear_law is not None else _check(
+    tau = None if shear_law is not None else check_input(
         checked, shear_strength, "shear_strength")      # a law's tau follows F
     return w, beta, tau, h, e_cs
 
@@ -395,8 +410,10 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     in that element only, marked invalid with the warning ``"<parameter> is not finite"``
     (:class:`tactile_friction.validity.ChainInputs` and
     :func:`~tactile_friction.validity.evaluate_limits`); the other elements are unaffected.
-    For inputs of at least ``2 * _BLOCK`` points the result fields are rows of one array
-    (C-contiguous, each of the broadcast shape).
+    For inputs of at least ``2 * _BLOCK`` points the stored fields are rows of one array
+    (C-contiguous, each of the broadcast shape); a derived field is computed when read, in the
+    broadcast shape (a read-only broadcast view where it follows from inputs that vary along
+    fewer axes, such as A1 at one load).
 
     Parameters
     ----------
@@ -453,26 +470,25 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     """
     fp = resolve_finger(finger)
     law = shear_law
-    _check_options(shear_strength, law, shear_strength_at, deformation_load)
     options = (fp, fp.micro_law, law, deformation_load == "applied",
                shear_strength_at == "contact")
-    inputs = _recorded_inputs(fp, law, deformation_load, shear_strength_at,
-                              (tip_radius, spacing, normal_load, work_of_adhesion,
-                               loss_fraction), hydration, countersurface_modulus,
-                              shear_strength)
+    recorded = (fp, law, deformation_load, shear_strength_at,
+                (tip_radius, spacing, normal_load, work_of_adhesion, loss_fraction), hydration,
+                countersurface_modulus, shear_strength)
     plain = _plain_point(tip_radius, spacing, normal_load, work_of_adhesion, loss_fraction,
                          shear_strength, hydration, countersurface_modulus)
     if plain is not None and fields is None and type(asperity_height) is float \
             and type(saddle_height) is float:
         # plain numbers in range: checked here, computed in floats (no numpy at the boundary)
+        _check_options(shear_strength, law, shear_strength_at, deformation_load)
         return _scalar_result(options, plain, asperity_height - saddle_height, None,
-                              _limit_values(fp, plain["h"]), inputs)
+                              _limit_values(fp, plain["h"]), _recorded_inputs(*recorded))
     # the boundary: each input checked once (range; non-finite elements made NaN and recorded
     # for the flags); the level functions below trust them (units.validated)
     checked = ChainInputs()
-    r = _check(checked, tip_radius, "tip_radius")
-    lam = _check(checked, spacing, "spacing")
-    f = _check(checked, normal_load, "normal_load")
+    r = check_input(checked, tip_radius, "tip_radius")
+    lam = check_input(checked, spacing, "spacing")
+    f = check_input(checked, normal_load, "normal_load")
     w, beta, tau_given, h, e_cs = fingerpad_inputs(
         checked, work_of_adhesion, loss_fraction, shear_strength, shear_law, hydration,
         countersurface_modulus, shear_strength_at, deformation_load)
@@ -489,6 +505,7 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
                             + [v.shape for v in per_point.values() if v is not None])
     limits = _limit_values(fp, h)
     wanted = _wanted_fields(fields) if fields is not None else ()
+    inputs = _recorded_inputs(*recorded)
     if not shape:
         return _scalar_result(options, per_point, depth, checked, limits, inputs)
     size = math.prod(shape)
@@ -517,9 +534,11 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
              for k, v in known.items()}
     out = {k: v if np.shape(v) == shape else np.broadcast_to(v, shape) for k, v in out.items()}
     known["_results_checked"] = checked_results
-    return FingerTextureResult.with_known(
-        known, **out, validity_flags=flags, inputs=inputs,
-        _sources=_derivation_sources(options, per_point, given, copies))
+    sources = _derivation_sources(options, per_point, given, copies)
+    if checked_results:     # the values stored where a rule would iterate: a copy keeps them
+        sources.update((k, known[k]) for k in _kept(per_point))
+    return FingerTextureResult.with_known(known, **out, validity_flags=flags, inputs=inputs,
+                                          _sources=sources)
 
 
 def _recorded_inputs(fp: Fingerpad, law, deformation_load: str, shear_strength_at: str,
@@ -591,8 +610,9 @@ def _scalar_result(options, per_point: dict, depth: float, checked: ChainInputs 
     sources = {"ridge_area_ratio": fp.ridge_area_ratio, "finger": fp}
     if applied:
         sources["deformation_load_ratio"] = 1.0     # Eq 3.9 as printed: F_def = F
-    for key, name in _INPUT_NAMES.items():          # numbers: nothing of the caller's to copy
-        sources[name] = per_point[key]
+    for key, name in _INPUT_NAMES.items():  # numbers (nothing of the caller's to copy), as
+        value = per_point[key]              # numpy scalars: a copy derives as numpy does
+        sources[name] = np.float64(value) if type(value) is float else value
     return FingerTextureResult.with_known(
         {"_scratch": values, "_results_checked": True},
         friction_coefficient=np.float64(values["friction_coefficient"]),
@@ -721,8 +741,9 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
         depth = np.ascontiguousarray(np.broadcast_to(depth, shape)).reshape(-1)
     fields = [k for k in _STORED if not (k == "shear_strength" and law is None
                                          and np.ndim(per_point["tau"]) == 0)]
-    fields += [k for k in wanted + _kept(per_point) if k not in fields
-               and k in _DERIVED_FIELDS]
+    for k in wanted + _kept(per_point):
+        if k in _DERIVED_FIELDS and k not in fields:
+            fields.append(k)
     copied = [k for k in _INPUT_NAMES if np.shape(per_point[k]) == shape
               and _shares(per_point[k], given[_INPUT_NAMES[k]])]
     rows = dict(zip(fields, np.empty((len(fields), size)), strict=True))
