@@ -429,7 +429,7 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
         int64 bit mask broadcast over the inputs and quantities (0-d for scalars).
     """
     plan = _applicable(frozenset(quantities))
-    bits = _scalar_limits(_scalar_plan(plan), inputs, quantities)
+    bits = _scalar_limits(_compiled_plan(plan), inputs, quantities)
     if bits is not None:        # plain numbers: one float comparison per limit
         return np.array(bits, dtype=np.int64)
     return _combine(*_limit_hits(plan, inputs, quantities))
@@ -459,7 +459,7 @@ def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
     if not flags.flags.writeable:
         raise ValueError("add_limits: flags is read-only (the bits are OR-ed into it)")
     plan = _applicable(frozenset(quantities))
-    hits = None if inputs else _block_hits(_array_plan(plan), quantities, flags.shape)
+    hits = None if inputs else _block_hits(_compiled_plan(plan), quantities, flags.shape)
     if hits is not None:        # arrays of the flags' shape (a chain's block) and numbers
         shape = flags.shape
     else:
@@ -475,10 +475,11 @@ def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
 
 
 @functools.lru_cache(maxsize=64)
-def _array_plan(plan: tuple) -> tuple:
+def _compiled_plan(plan: tuple) -> tuple:
     """``plan`` (limits of :data:`LIMITS`) as (bit, argument, reference or None, value,
     comparison on numbers, the same as a ufunc, the reduction whose extreme decides) tuples
-    (the comparison None for ``outside``), made once per plan, for :func:`_block_hits`."""
+    (the comparison None for ``outside``), made once per plan, for :func:`_scalar_limits`
+    and :func:`_block_hits`."""
     return tuple((lim.bit, lim.argument, lim.reference or None, lim.value,
                   _SCALAR_COMPARISONS.get(lim.comparison), COMPARISONS[lim.comparison],
                   np.fmax if lim.comparison in (">", ">=") else np.fmin)
@@ -558,18 +559,9 @@ def _applicable(names: frozenset) -> tuple:
                  and (not lim.reference or lim.reference in names))
 
 
-@functools.lru_cache(maxsize=64)
-def _scalar_plan(plan: tuple) -> tuple:
-    """``plan`` (limits of :data:`LIMITS`) as (bit, argument, reference or None, value,
-    comparison on plain numbers or None for ``outside``) tuples, made once per plan."""
-    return tuple((lim.bit, lim.argument, lim.reference or None, lim.value,
-                  None if lim.comparison == "outside" else _SCALAR_COMPARISONS[lim.comparison])
-                 for lim in plan)
-
-
 def _scalar_limits(plan: tuple, inputs, quantities: dict) -> int | None:
     """The bits of :func:`evaluate_limits` on plain numbers, as a Python int: each limit of
-    ``plan`` (a :func:`_scalar_plan`) one float comparison, as :func:`_violated` makes it on
+    ``plan`` (a :func:`_compiled_plan`) one float comparison, as :func:`_violated` makes it on
     plain numbers (a comparison with NaN is False); None as soon as a quantity or an input
     the limits read is not a plain number (the caller then takes the array path)."""
     if inputs:
@@ -577,7 +569,7 @@ def _scalar_limits(plan: tuple, inputs, quantities: dict) -> int | None:
             if not isinstance(value, float):
                 return None
     bits = 0
-    for bit, argument, reference, value, compare in plan:
+    for bit, argument, reference, value, compare, _ufunc, _extreme_of in plan:
         q = quantities[argument]
         if not isinstance(q, float):
             return None
