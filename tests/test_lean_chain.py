@@ -313,12 +313,10 @@ def test_fields_derived_over_the_whole_array_have_the_bits_the_blocks_computed(k
     lazy = finger_on_texture(r, lam, f, **kw)
     stored = {k for k, v in vars(lazy).items() if isinstance(v, np.ndarray) and v.size == n
               and v.strides != (0,) and k != "validity_flags"}
-    # the series contact radius is stored (A1 too, with a countersurface); closed forms not
+    # the series contact radius against a countersurface is stored (and A1); closed forms not
     want = {"friction_coefficient"} | ({"shear_strength"} if "shear_law" in kw else set())
     if "countersurface_modulus" in kw:
         want |= {"ridge_contact_area", "asperity_contact_radius"}
-    elif "hydration" in kw:
-        want |= {"asperity_contact_radius"}
     assert stored == want
     eager = finger_on_texture(r, lam, f, **kw, fields="all")    # every field from the blocks
     for key in lazy.units():
@@ -425,7 +423,7 @@ def test_a_small_result_keeps_what_its_levels_computed_and_agrees_with_the_rules
     kept = vars(res)                        # the fields its levels computed, kept
     assert {"contact_ratio", "real_contact_area", "asperity_indentation",
             "deformation_friction_coefficient", "friction_force"} <= set(kept)
-    options = (finger, finger.micro_law, kw["shear_law"], False, False)
+    options = (finger, kw["shear_law"], False, False)
     levels = chain_module._levels(options, r, lam, f, 0.02, 0.55, None, 97.0, 2e7)
     compared = 0
     for name in RULES:

@@ -27,8 +27,8 @@ functions are called inside ``units.validated``, so that they do not check the i
 values derived from them, again. Large inputs go through the levels in blocks of ``_BLOCK``
 points (each level function once per block, its intermediate arrays in the processor's
 cache), each block's validity limits and result checks made there; only the friction
-coefficient (and tau of a law; a_i, and A1 with a countersurface, where the series contact
-radius iterates: ``_kept``) is written out, with copies of the caller's input arrays in
+coefficient (and tau of a law; a_i and A1 against a compliant countersurface, where the series
+contact radius iterates: ``_kept``) is written out, with copies of the caller's input arrays in
 another allocation, and the other fields are derived from them when first read
 (:data:`RULES`; ``fields=`` computes them with the levels instead). Closed forms give each
 element the same bits in a block as over the whole array, so a field derived later has the
@@ -261,8 +261,8 @@ class FingerTextureResult(ResultMixin):
 
     Field units are in ``FingerTextureResult.units()``; names match the JSON keys of
     ``tactile predict``. A large result stores the friction coefficient (and tau of a law;
-    a_i of a softened or compliant contact, and A1 with a countersurface, where the series
-    contact radius iterates); the others follow from it and the inputs (:data:`RULES`) and are
+    a_i and A1 against a compliant countersurface, where the series contact radius
+    iterates); the others follow from it and the inputs (:data:`RULES`) and are
     computed when first read (``results.derived_field``). A small one keeps every field its
     levels computed; a scalar one as the floats its levels computed, made numpy scalars at the
     first read.
@@ -470,8 +470,7 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     """
     fp = resolve_finger(finger)
     law = shear_law
-    options = (fp, fp.micro_law, law, deformation_load == "applied",
-               shear_strength_at == "contact")
+    options = (fp, law, deformation_load == "applied", shear_strength_at == "contact")
     recorded = (fp, law, deformation_load, shear_strength_at,
                 (tip_radius, spacing, normal_load, work_of_adhesion, loss_fraction), hydration,
                 countersurface_modulus, shear_strength)
@@ -504,7 +503,7 @@ def finger_on_texture(tip_radius, spacing, normal_load, *,
     shape = broadcast_shape([() if isinstance(depth, float) else np.shape(depth)]
                             + [v.shape for v in per_point.values() if v is not None])
     limits = _limit_values(fp, h)
-    wanted = _wanted_fields(fields) if fields is not None else ()
+    wanted = _wanted_fields(fields)
     inputs = _recorded_inputs(*recorded)
     if not shape:
         return _scalar_result(options, per_point, depth, checked, limits, inputs)
@@ -606,18 +605,13 @@ def _scalar_result(options, per_point: dict, depth: float, checked: ChainInputs 
                              friction_force=values["friction_force"],
                              contact_ratio=values["contact_ratio"],
                              real_contact_area=values["real_contact_area"])
-    fp, _micro, _law, applied, _at_contact = options
-    sources = {"ridge_area_ratio": fp.ridge_area_ratio, "finger": fp}
-    if applied:
-        sources["deformation_load_ratio"] = 1.0     # Eq 3.9 as printed: F_def = F
-    for key, name in _INPUT_NAMES.items():  # numbers (nothing of the caller's to copy), as
-        value = per_point[key]              # numpy scalars: a copy derives as numpy does
-        sources[name] = np.float64(value) if type(value) is float else value
+    numbers = {k: np.float64(v) if type(v) is float else v   # a copy derives as numpy does
+               for k, v in per_point.items()}
     return FingerTextureResult.with_known(
         {"_scratch": values, "_results_checked": True},
         friction_coefficient=np.float64(values["friction_coefficient"]),
         shear_strength=np.float64(values["shear_strength"]), validity_flags=flags,
-        inputs=inputs, _sources=sources)
+        inputs=inputs, _sources=_derivation_sources(options, numbers))
 
 
 #: The per-point inputs of :func:`_levels` by the names of :data:`RULES`.
@@ -635,7 +629,8 @@ _POINT_RANGES = {key: (minimum, sys.float_info.max if maximum is None else maxim
 _OPTIONAL = frozenset({"tau", "h", "e_cs"})
 
 
-def _derivation_sources(options, per_point: dict, given: dict, copies: dict) -> dict:
+def _derivation_sources(options, per_point: dict, given: dict | None = None,
+                        copies: dict | None = None) -> dict:
     """What the derived fields of a result follow from besides its stored fields (the
     arguments of :data:`RULES` that are inputs or constants), under the names of ``RULES``.
 
@@ -643,12 +638,15 @@ def _derivation_sources(options, per_point: dict, given: dict, copies: dict) -> 
     block by block; the others here): a caller changing its array later does not change a
     field derived later.
     """
-    fp, _micro, _law, applied, _at_contact = options
+    fp, _law, applied, _at_contact = options
     sources = {"ridge_area_ratio": fp.ridge_area_ratio, "finger": fp}
     if applied:
         sources["deformation_load_ratio"] = 1.0             # Eq 3.9 as printed: F_def = F
     for key, name in _INPUT_NAMES.items():
-        sources[name] = copies[name] if name in copies else _own(per_point[key], given[name])
+        if given is None:               # numbers: nothing of the caller's to copy
+            sources[name] = per_point[key]
+        else:
+            sources[name] = copies[name] if name in copies else _own(per_point[key], given[name])
     return sources
 
 
@@ -733,7 +731,7 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
         validity flags of ``shape``; the copies of the caller's input arrays, by the names of
         :data:`RULES`).
     """
-    law = options[2]
+    law = options[1]
     flat = {k: v if v is None or np.ndim(v) == 0 else
             np.ascontiguousarray(np.broadcast_to(v, shape)).reshape(-1)
             for k, v in per_point.items()}
@@ -777,16 +775,15 @@ def _blocks(options, per_point: dict, shape: tuple, size: int, depth, checked: C
 
 def _kept(per_point: dict) -> tuple:
     """The derived fields a large result stores although :data:`RULES` could derive them:
-    those whose function iterates over the whole array (the series contact radius of a
-    softened stratum corneum or a compliant countersurface stops when its largest step is
-    small, ``contact.compliant``), so that computed again over the whole shape they could
-    differ in the last bits from what the blocks' checks saw. Closed forms (powers, square
-    roots, the four operations) give each element the same bits in a block as in the whole
-    array."""
+    those whose function iterates over the whole array (the series contact radius against a
+    compliant countersurface stops when its largest step over the array is small,
+    ``contact.compliant``), so that computed again over the whole shape they could differ in
+    the last bits from what the blocks' checks saw. Closed forms (powers, square roots, the
+    four operations) give each element the same bits in a block as in the whole array; so
+    does the series radius on a rigid countersurface (a softened stratum corneum alone),
+    which is the closed form of Paper C Eq 23 with the softened C_i."""
     if per_point["e_cs"] is not None:
         return "ridge_contact_area", "asperity_contact_radius"
-    if per_point["h"] is not None:
-        return ("asperity_contact_radius",)
     return ()
 
 
@@ -807,7 +804,7 @@ def _levels(options, r, lam, f, w, beta, tau, h, e_cs) -> dict:
     levels do not check them again), and each derived quantity as its rule in :data:`RULES`
     computes it (the same function of the same arguments: a test holds them equal).
     """
-    fp, _micro, law, applied, at_contact = options
+    fp, law, applied, at_contact = options
     with validated():
         a1 = _ridge_contact_area(fp, f, e_cs)                 # Eq 3.5 (A0: Eq 3.2-3.3)
         n = asperities_in_contact(a1, lam)                    # Eq 3.6 (square texture)
@@ -820,12 +817,10 @@ def _levels(options, r, lam, f, w, beta, tau, h, e_cs) -> dict:
             a_i = _asperity_contact_radius(r, f_app_i, fp, h, e_cs)
         f_app = n * f_app_i
         real_area = _spots_area(n, a_i)                       # N circular spots
-        if law is None:         # a constant tau as given (a number or an array): broadcast by
-            pass                # the products, and the stored field by the caller
-        elif at_contact or a_i is a_ref:
-            tau = law.evaluate(real_area, f, adhesive_load=f_app)
-        else:   # the interface's tau of the calibrated contact (finger's own SC, rigid surface)
-            tau = law.evaluate(_spots_area(n, a_ref), f, adhesive_load=f_app)
+        # a constant tau stays as given (a number or an array): the products broadcast it
+        if law is not None:     # a law on the contact, or on the calibrated one (the finger's
+            area = real_area if at_contact or a_i is a_ref else _spots_area(n, a_ref)  # own SC)
+            tau = law.evaluate(area, f, adhesive_load=f_app)
         rel = a_i / r                                         # Eq 3.8 step by step
         delta_i = jkr_indentation_from_contact_radius(r, a_i, f, f_app)   # Paper C Eq 13
         load_ratio = 1.0 if applied else f_app / f            # Eq 3.9 as printed: F_def = F
