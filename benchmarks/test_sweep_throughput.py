@@ -73,16 +73,22 @@ def test_sweep_million_points(benchmark, throughput):
 #: command; prints the timed command's wall and CPU seconds and the peak resident memory of the
 #: process (VmHWM: its own, whatever the memory of the process that started it)
 _CHILD = """
-import json, sys, time
+import contextlib, io, json, resource, sys, time
 from tactile_friction.cli import main
 tiny, big = json.loads(sys.argv[1])
-assert main(tiny, own_process=True) == 0          # as the tactile executable runs it (cli.run)
+with contextlib.redirect_stdout(io.StringIO()):
+    assert main(tiny, own_process=True) == 0      # as the tactile executable runs it (cli.run)
+out = io.StringIO()
 t0, c0 = time.perf_counter(), time.process_time()
-assert main(big, own_process=True) == 0
+with contextlib.redirect_stdout(out):
+    assert main(big, own_process=True) == 0
 wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+workers = resource.getrusage(resource.RUSAGE_CHILDREN)     # the forked workers, reaped
 hwm = next(int(line.split()[1]) * 1024 for line in open("/proc/self/status")
            if line.startswith("VmHWM"))
-print(json.dumps({"wall": wall, "cpu": cpu, "peak_rss": hwm}))
+print(json.dumps({"wall": wall, "cpu": cpu + workers.ru_utime + workers.ru_stime,
+                  "peak_rss": hwm, "worker_peak_rss": workers.ru_maxrss * 1024,
+                  "on": json.loads(out.getvalue())["workers"]}))
 """
 
 
@@ -119,7 +125,9 @@ def _record(benchmark, runs):
 
 
 def _describe(best):
-    return (f"{best['wall']:.2f} s with the write, CPU/wall {best['cpu'] / best['wall']:.2f}; "
+    on = best["on"]
+    return (f"{best['wall']:.2f} s with the write, on {on['count']} {on['on']}, CPU/wall "
+            f"{best['cpu'] / best['wall']:.2f} (the workers' included); "
             f"{best['process_wall']:.2f} s for the whole process (start-up included); peak "
             f"RSS {best['peak_rss'] / 2**30:.2f} GiB; file {best['size'] / 2**30:.2f} GiB")
 

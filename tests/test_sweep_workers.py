@@ -4,6 +4,8 @@ and Monte Carlo sample sets evaluated in one vectorised call (issue: sweep throu
 import json
 import math
 import os
+import subprocess
+import sys
 import tracemalloc
 from dataclasses import replace
 
@@ -282,3 +284,82 @@ def test_a_sweep_run_in_a_callers_process_leaves_its_allocator_settings_alone():
         assert switch(True) is True         # still on: the sweep did not turn it off
     finally:
         switch(before)
+
+
+#: run in a fresh interpreter (one thread, as the ``tactile`` executable): write the same grid
+#: on one worker and on two (forked processes), with a progress bar, then with a block that
+#: fails in a worker; print what each reports and whether the chunks' bytes agree
+_FORKED_RUN = """
+import json, multiprocessing, sys, threading
+import h5py, numpy as np
+import tactile_friction.sweep as sw
+from tactile_friction.units import InputError
+
+folder = sys.argv[1]
+axes = {"tip_radius": np.geomspace(1e-6, 20e-6, 7), "spacing": np.geomspace(10e-6, 400e-6, 9),
+        "normal_load": np.linspace(0.5, 2.0, 40)}
+one = sw.write_sweep(folder + "/one.nc", axes, workers=1, chunk_points=300)
+two = sw.write_sweep(folder + "/two.nc", axes, workers=2, chunk_points=300, progress=True)
+same, chunks = True, 0
+with h5py.File(folder + "/one.nc") as a, h5py.File(folder + "/two.nc") as b:
+    for name, d in a.items():
+        if d.chunks is None:
+            continue
+        for i in range(d.id.get_num_chunks()):
+            info = d.id.get_chunk_info(i)
+            chunks += 1
+            same &= a[name].id.read_direct_chunk(info.chunk_offset) == \\
+                b[name].id.read_direct_chunk(info.chunk_offset)
+threads = threading.active_count()
+original = sw._chunk
+
+def failing(axes, fixed, shape, start, stop, *rest):
+    if start >= 900:
+        raise InputError(f"block at {start} refused")
+    return original(axes, fixed, shape, start, stop, *rest)
+
+sw._chunk = failing                  # inherited by the workers forked below
+try:
+    sw.write_sweep(folder + "/bad.nc", axes, workers=2, chunk_points=300)
+    error = None
+except InputError as exc:
+    error = str(exc)
+print(json.dumps({"one": one["workers"], "two": two["workers"], "same_bytes": bool(same),
+                  "chunks": chunks, "threads_after": threads, "error": error,
+                  "children_left": len(multiprocessing.active_children())}))
+"""
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="workers are forked on Linux")
+def test_a_files_blocks_run_on_forked_workers_and_give_the_same_bytes(tmp_path):
+    out = subprocess.run([sys.executable, "-c", _FORKED_RUN, str(tmp_path)],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    got = json.loads(out.stdout.strip().splitlines()[-1])
+    assert got["one"] == {"count": 1, "on": "this thread"}
+    assert got["two"] == {"count": 2, "on": "forked processes"}     # a progress bar included
+    # 7 x 9 x 40 points in blocks of 7 x 40 (the 9 spacings in runs of 7 and 2): 14 blocks,
+    # each a chunk of the 16 result fields, validity_flags and valid
+    assert got["chunks"] == 14 * 18 and got["same_bytes"]
+    assert got["threads_after"] == 1            # the bar started no monitor thread
+    # the blocks start at 360 k and 360 k + 280: the first refused is raised here, in order
+    assert got["error"] == "block at 1000 refused"
+    assert got["children_left"] == 0
+
+
+def test_with_another_thread_running_a_files_blocks_run_on_threads(tmp_path):
+    """A fork copies only the calling thread: with another thread in the process, the blocks
+    run on threads, and the file is the same."""
+    import threading
+
+    stop = threading.Event()
+    other = threading.Thread(target=stop.wait, daemon=True)
+    other.start()
+    try:
+        summary = write_sweep(tmp_path / "s.nc", AXES, workers=2, chunk_points=17)
+    finally:
+        stop.set()
+        other.join()
+    assert summary["workers"] == {"count": 2, "on": "threads"}
+    with xr.open_dataset(tmp_path / "s.nc", engine="h5netcdf") as back:
+        assert_same(sweep(AXES, workers=1, chunk_points=17), back.load())

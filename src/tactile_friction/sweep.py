@@ -5,19 +5,20 @@ Every swept input is a dimension (its values the coordinate, SI); the grid is th
 product. The grid is evaluated in blocks of at most ``chunk_points`` points (whole trailing
 dimensions times a run of one dimension, so that each block is one contiguous run of the grid in
 C order and one chunk of the netCDF4 file), so that the temporaries of one evaluation stay
-bounded (about 0.5 kB per point in a block). Each block is one task. Tasks run on ``workers``
-threads of this process (numpy releases the GIL in its ufunc loops, so the blocks run on
-several cores; one worker evaluates them in turn), or on a dask scheduler (``"threads"``,
-``"processes"``, ``"synchronous"``, or the address of a ``dask.distributed`` scheduler). The
-results do not depend on the workers or the scheduler: each block is evaluated by the same
-elementwise code, and the Monte Carlo draws of a block are seeded by the seed and the block's
-start.
+bounded (about 0.5 kB per point in a block). Each block is one task. One worker evaluates the
+tasks in turn; more run them on ``workers`` threads of this process (numpy releases the GIL in
+its ufunc loops), on worker processes forked from it (a file's blocks, by default on Linux:
+see :func:`_execution`), or on a scheduler (``"threads"``, ``"processes"``, ``"synchronous"``,
+or the address of a ``dask.distributed`` scheduler). The results do not depend on the workers
+or the scheduler: each block is evaluated by the same elementwise code, and the Monte Carlo
+draws of a block are seeded by the seed and the block's start.
 
 :func:`sweep` returns the grid as an in-memory Dataset (about 150 B per point).
 :func:`write_sweep` writes it to a netCDF4/HDF5 file (h5netcdf) as the blocks come in: each
-task also casts (``encoding="float32"`` halves the file), shuffles and deflates its block, and
-this process only writes the compressed chunks (HDF5 direct chunk writes), so that neither the
-result fields of the whole grid nor their float64 copies are ever held in memory.
+task also casts (``encoding="float32"`` halves the file), shuffles and deflates its block
+(:mod:`tactile_friction.hdf5_chunks`), and this process only writes the compressed chunks
+(HDF5 direct chunk writes), so that neither the result fields of the whole grid nor their
+float64 copies are ever held in memory.
 
 Every result field of :class:`~tactile_friction.models.finger_on_texture.FingerTextureResult`
 becomes a variable, with ``valid`` and ``validity_flags``; with ``samples`` > 0 a Monte Carlo
@@ -27,10 +28,16 @@ added per point.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
+import itertools
 import math
+import mmap
 import os
-import zlib
+import signal
+import sys
+import threading
+import warnings
 from collections import deque
 
 import numpy as np
@@ -39,6 +46,7 @@ from . import __version__
 from .bodies.finger import Fingerpad
 from .bodies.finger_file import resolve_finger
 from .calibration import resolve_model_inputs
+from .hdf5_chunks import ChunkEncoder
 from .models.finger_on_texture import (
     FingerTextureResult,
     finger_on_texture,
@@ -205,38 +213,6 @@ def _blocks(shape, chunk_points):
     return tuple(block), bounds
 
 
-def _deflate():
-    """zlib-format compression (the HDF5 deflate filter): ISA-L's when installed (several times
-    faster at the same format), the standard library's otherwise; both release the GIL."""
-    try:
-        from isal import isal_zlib
-
-        return isal_zlib.compress
-    except ImportError:         # pragma: no cover - isal is a dependency
-        return zlib.compress
-
-
-class _Encoder:
-    """Turns a block's arrays into HDF5 chunks: cast, padded to the chunk, byte-shuffled (the
-    HDF5 shuffle filter) and deflated (level ``level``)."""
-
-    def __init__(self, dtypes: dict, chunk_size: int, level: int = 1):
-        self.dtypes, self.chunk_size, self.level = dtypes, chunk_size, level
-
-    def __call__(self, out: dict) -> dict:
-        compress = _deflate()
-        encoded = {}
-        for name, values in out.items():
-            dtype = np.dtype(self.dtypes[name])
-            with np.errstate(over="ignore"):        # beyond float32: inf, as numpy casts
-                a = np.asarray(values, dtype=dtype).ravel()
-            if a.size < self.chunk_size:            # an edge chunk is stored whole
-                a = np.concatenate([a, np.zeros(self.chunk_size - a.size, dtype)])
-            shuffled = np.ascontiguousarray(a.view(np.uint8).reshape(-1, dtype.itemsize).T)
-            encoded[name] = compress(shuffled, self.level)
-        return encoded
-
-
 @dataclasses.dataclass
 class _Task:
     """One block of the sweep: the chain evaluated on it (picklable, for dask and processes)."""
@@ -250,9 +226,12 @@ class _Task:
     seed: object
     defaults: dict
     surface: object = None
-    encoder: _Encoder | None = None
+    encoder: ChunkEncoder | None = None
 
-    def __call__(self, start: int, stop: int):
+    def __call__(self, start: int, stop: int, into=None):
+        """(start, stop, the block's fields); with an encoder (start, stop, (chunks, layout,
+        stats)): the block's HDF5 chunks in one buffer (``into`` where given), name ->
+        (offset, length) in it, and (valid points, min and max of their mu)."""
         start, stop, out = _chunk(self.axes, self.fixed, self.shape, start, stop, self.law,
                                   self.finger, self.samples, self.seed, self.defaults,
                                   self.surface)
@@ -264,7 +243,8 @@ class _Task:
         mu = mu[~np.isnan(mu)]
         stats = (int(np.count_nonzero(valid)), float(mu.min()) if mu.size else math.inf,
                  float(mu.max()) if mu.size else -math.inf)
-        return start, stop, (self.encoder(out), stats)
+        chunks, layout = self.encoder(out, into)
+        return start, stop, (chunks, layout, stats)
 
 
 def _call(task, start, stop):
@@ -291,19 +271,49 @@ def _in_order(submit, bounds, window):
             f.cancel()
 
 
-def _run(task, bounds, *, workers, scheduler):
-    """Evaluate every block; yields (start, stop, result) in the order of ``bounds``."""
+def _execution(task, bounds, *, workers, scheduler) -> str:
+    """Where the blocks of a sweep run: ``"this thread"``, ``"threads"``, ``"forked processes"``,
+    ``"processes"`` (spawned) or ``"distributed"``.
+
+    The blocks of a file (``write_sweep``) run by default on worker processes forked from this
+    one (Linux; more than one worker and block): each has its own interpreter lock, which
+    threads share. Two threads running the chain on 200,000-point blocks ran 0.55-1.17x as
+    fast as one, on the same machine where two processes ran 1.9-2.4x (docs/performance.md,
+    2026-12-25): a numpy call on the chain's blocks of 16384 points takes a few microseconds,
+    and every one hands the lock over. A fork copies only the calling thread, and a thread holding a lock at that
+    moment would leave it held in the copy: with another Python thread in this process (a
+    caller's server, say) the blocks run on threads instead.
+    """
     if scheduler in ("synchronous", "single-threaded") or (
             scheduler in (None, "threads") and (workers == 1 or len(bounds) == 1)):
+        return "this thread"
+    import multiprocessing
+
+    if scheduler is None and task.encoder is not None and sys.platform.startswith("linux") \
+            and "fork" in multiprocessing.get_all_start_methods() \
+            and threading.active_count() == 1:
+        return "forked processes"
+    if scheduler in (None, "threads"):
+        return "threads"
+    return "processes" if scheduler == "processes" else "distributed"
+
+
+def _run(task, bounds, *, workers, scheduler):
+    """Evaluate every block; yields (start, stop, result) in the order of ``bounds``."""
+    import multiprocessing
+
+    where = _execution(task, bounds, workers=workers, scheduler=scheduler)
+    if where == "this thread":
         for s, e in bounds:
             yield task(s, e)
         return
-    if scheduler in (None, "threads", "processes"):
+    if where == "forked processes":
+        yield from _run_forked(task, bounds, workers)
+        return
+    if where in ("threads", "processes"):
         import concurrent.futures as cf
 
-        if scheduler == "processes":
-            import multiprocessing
-
+        if where == "processes":
             pool = cf.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
         else:
             pool = cf.ThreadPoolExecutor(workers, thread_name_prefix="tactile-sweep")
@@ -318,6 +328,66 @@ def _run(task, bounds, *, workers, scheduler):
         threads = max(1, sum(client.nthreads().values()))
         yield from _in_order(lambda s, e: client.submit(_call, remote, s, e, pure=False),
                              bounds, 2 * threads)
+
+
+#: in a forked worker: its task and the shared slots its blocks' chunks are copied into
+_FORKED: tuple | None = None
+
+
+def _adopt(task, slots):
+    """Initializer of a forked worker: the task and slots (inherited with the fork, never
+    pickled), and Ctrl-C left to the parent, which stops the pool."""
+    global _FORKED
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _FORKED = (task, slots)
+
+
+def _forked_block(index, start, stop):
+    """In a forked worker: the block [start, stop) evaluated, and its chunks encoded into
+    shared slot ``index``; returns (start, stop, (index, layout, stats))."""
+    task, slots = _FORKED
+    start, stop, (_, layout, stats) = task(start, stop, into=slots[index])
+    return start, stop, (index, layout, stats)
+
+
+def _run_forked(task, bounds, workers):
+    """The blocks of a file on ``workers`` processes forked from this one (:func:`_execution`).
+
+    Each block in flight has a slot of shared memory (an anonymous shared mapping made before
+    the fork): a worker encodes the block's chunks into it and returns their offsets, and
+    this process hands them to HDF5 from there, so no chunk is copied or goes through a pipe.
+    Block k uses slot k mod the window: :func:`_in_order` submits block k only once block
+    k - window has been yielded and the caller has asked for the next one, and the view of
+    the slot that was yielded is released then.
+    """
+    import concurrent.futures as cf
+    import multiprocessing
+
+    window = _WINDOW * workers
+    slots = [mmap.mmap(-1, task.encoder.bound()) for _ in range(window)]
+    order = itertools.count()
+    try:
+        pool = cf.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"),
+                                      initializer=_adopt, initargs=(task, slots))
+        with pool:
+            with warnings.catch_warnings():
+                # Python 3.12+ warns of a fork in a process with more than one OS thread,
+                # native ones (OpenBLAS's pool) included; this process has no other Python
+                # thread (_execution), and the workers run numpy ufuncs and deflate only
+                warnings.filterwarnings("ignore", r".*multi-threaded.*fork", DeprecationWarning)
+                pool.submit(int).result()       # the workers are forked now, all at once
+            results = _in_order(lambda s, e: pool.submit(_forked_block, next(order) % window,
+                                                         s, e), bounds, window)
+            with contextlib.closing(results):
+                for start, stop, (index, layout, stats) in results:
+                    view = memoryview(slots[index])
+                    try:
+                        yield start, stop, (view, layout, stats)
+                    finally:
+                        view.release()
+    finally:
+        for slot in slots:
+            slot.close()
 
 
 def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, defaults,
@@ -499,12 +569,20 @@ class _Plan:
         """(start, stop, result) of every block, in order, with an optional progress bar."""
         from tqdm import tqdm
 
+        class Bar(tqdm):
+            monitor_interval = 0        # no monitor thread: forked workers need this thread alone
+
         results = _run(self.task, self.bounds, workers=self.workers, scheduler=self.scheduler)
-        with tqdm(total=len(self.bounds), desc="tactile sweep", unit="chunk",
-                  disable=not progress) as bar:
+        with Bar(total=len(self.bounds), desc="tactile sweep", unit="chunk",
+                 disable=not progress) as bar, contextlib.closing(results):
             for r in results:
                 yield r
                 bar.update()
+
+    def execution(self) -> str:
+        """Where the blocks run (:func:`_execution`)."""
+        return _execution(self.task, self.bounds, workers=self.workers,
+                          scheduler=self.scheduler)
 
 
 def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
@@ -533,9 +611,10 @@ def sweep(axes: dict, fixed: dict | None = None, *, chunk_points: int = 200_000,
         A dask scheduler name (``threads``, ``processes``, ``synchronous``) or a distributed
         scheduler address (``tcp://host:8786``); None evaluates in this process.
     workers : int, optional
-        Threads (or processes, with ``scheduler="processes"``) evaluating blocks at once; the
-        cores available by default (:func:`available_workers`). The results do not depend on
-        it.
+        Blocks evaluated at once: on threads here (on processes with
+        ``scheduler="processes"``; :func:`write_sweep` forks worker processes by default);
+        the cores available by default (:func:`available_workers`). The results do not
+        depend on it.
     samples : int
         Monte Carlo draws per point for the population band (0: none).
     seed : int, optional
@@ -616,8 +695,19 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
     -------
     dict
         ``points``, ``valid_points``, ``dimensions`` (name -> size), ``friction_coefficient_min``
-        and ``friction_coefficient_max`` over the valid points (None without any) and the
-        global ``attrs`` written.
+        and ``friction_coefficient_max`` over the valid points (None without any), the
+        global ``attrs`` written, and ``workers``: ``{"count": n, "on": where}``, where the
+        blocks ran (``"this thread"``, ``"forked processes"``, ``"threads"``, ``"processes"``
+        or ``"distributed"``).
+
+    Notes
+    -----
+    With the default scheduler and more than one worker, on Linux, the blocks run on worker
+    processes forked from this one (threads share one interpreter lock, which the chain's
+    many short numpy calls hand over at every call); each worker copies a block's encoded
+    chunks into shared memory and this process stores them. Where this process runs other
+    Python threads, or elsewhere than Linux, the blocks run on threads. The file's values do
+    not depend on it, nor do its bytes.
     """
     import h5netcdf
 
@@ -633,7 +723,7 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
                  countersurface_modulus=countersurface_modulus)
     dtypes = {k: encoding for k in plan.names}
     dtypes.update(validity_flags="int64", valid="int8")
-    plan.task.encoder = _Encoder(dtypes, math.prod(plan.block), compression_level)
+    plan.task.encoder = ChunkEncoder(dtypes, math.prod(plan.block), compression_level)
     dims = tuple(plan.axes)
     valid_points, lo, hi = 0, math.inf, -math.inf
     mode = "w"
@@ -642,7 +732,12 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
         # truncated: ext4 writes a truncated file back on close (auto_da_alloc), 0.3 s a GiB
         os.unlink(path)
         mode = "w-"
-    with h5netcdf.File(path, mode) as f:
+    where = plan.execution()
+    results = plan.results(progress)
+    # the workers start (and the first block comes) before the file is opened: a forked
+    # worker inherits no open HDF5 file
+    first = [next(results)]
+    with contextlib.closing(results), h5netcdf.File(path, mode) as f:
         f.dimensions = dict(zip(dims, plan.shape, strict=True))
         for k, v in plan.axes.items():
             if k == "skin":
@@ -662,17 +757,19 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
             datasets[k] = var._h5ds.id          # the h5py dataset: direct chunk writes
         written = {**plan.attrs, **(attrs or {})}
         f.attrs.update(written)
-        for start, _, (encoded, stats) in plan.results(progress):
+        for start, _, (chunks, layout, stats) in itertools.chain(first, results):
             offset = tuple(int(i) for i in np.unravel_index(start, plan.shape))
-            for k, chunk in encoded.items():
-                datasets[k].write_direct_chunk(offset, chunk)
+            with memoryview(chunks) as view:
+                for k, (at, length) in layout.items():
+                    datasets[k].write_direct_chunk(offset, view[at:at + length])
             valid_points += stats[0]
             lo, hi = min(lo, stats[1]), max(hi, stats[2])
     return {"points": math.prod(plan.shape), "valid_points": valid_points,
             "dimensions": dict(zip(dims, plan.shape, strict=True)),
             "friction_coefficient_min": lo if valid_points and math.isfinite(lo) else None,
             "friction_coefficient_max": hi if valid_points and math.isfinite(hi) else None,
-            "attrs": written}
+            "attrs": written,
+            "workers": {"count": 1 if where == "this thread" else plan.workers, "on": where}}
 
 
 def _geometric(values) -> bool:

@@ -548,12 +548,17 @@ def run_sweep(args) -> int:
     points, valid = summary["points"], summary["valid_points"]
     payload = {"output": str(out), "points": points, "valid_points": valid,
                "dimensions": sizes, "written": written,
-               "calibration": summary["attrs"].get("calibration")}
+               "calibration": summary["attrs"].get("calibration"),
+               "workers": summary["workers"]}
     if args.format == "json":
         emit_json(payload, args.argv)
         return 0
+    workers = summary["workers"]
+    where = workers["on"] if workers["on"] == "this thread" else \
+        f"{workers['count']} {workers['on']}"
     _say(f"tactile sweep: {points} points ({valid} valid) over "
-         f"{', '.join(f'{d} ({n})' for d, n in sizes.items())} -> {', '.join(written)}")
+         f"{', '.join(f'{d} ({n})' for d, n in sizes.items())} -> {', '.join(written)} "
+         f"(on {where})")
     if summary["friction_coefficient_min"] is not None:
         _say(f"  mu over the valid points: {summary['friction_coefficient_min']:.3f} to "
              f"{summary['friction_coefficient_max']:.3f}")
@@ -1006,13 +1011,14 @@ def _add_sweep(sub) -> None:
                     help="grid points evaluated at once, a whole number (bounds the memory) "
                          "(default: 200000)")
     sw.add_argument("--workers", type=integer("--workers", 1, 256), default=None, metavar="N",
-                    help="blocks evaluated at once, a whole number, on threads (processes with "
-                         "--scheduler processes); the results do not depend on it (default: "
-                         "the cores available)")
+                    help="blocks evaluated at once, a whole number: worker processes forked "
+                         "from this one when writing --output on Linux, threads otherwise "
+                         "(processes with --scheduler processes); the results do not depend on "
+                         "it (default: the cores available)")
     sw.add_argument("--scheduler", metavar="NAME|ADDRESS",
-                    help="dask: threads, processes, synchronous, or the address of a "
-                         "distributed scheduler (tcp://host:8786) (default: threads of this "
-                         "process)")
+                    help="threads, processes, synchronous, or the address of a dask "
+                         "distributed scheduler (tcp://host:8786) (default: forked worker "
+                         "processes for --output on Linux, threads of this process otherwise)")
     sw.add_argument("--encoding", choices=("float64", "float32"), default="float64",
                     help="floating-point type of the result fields in the file: float64 or "
                          "float32 (halves it; the model runs in float64 either way) (default: "
