@@ -363,3 +363,18 @@ def test_with_another_thread_running_a_files_blocks_run_on_threads(tmp_path):
     assert summary["workers"] == {"count": 2, "on": "threads"}
     with xr.open_dataset(tmp_path / "s.nc", engine="h5netcdf") as back:
         assert_same(sweep(AXES, workers=1, chunk_points=17), back.load())
+
+
+@pytest.mark.parametrize("level", [3, 9])
+def test_higher_deflate_levels_write_the_same_values(tmp_path, level):
+    """Levels 1-3 deflate with ISA-L, 4-9 with the standard library (ISA-L has no higher
+    level; level 9 used to be refused by it)."""
+    axes = {"tip_radius": [2e-6, 5e-6, 9e-6], "spacing": [20e-6, 50e-6]}
+    write_sweep(tmp_path / "s.nc", axes, {"normal_load": 1.0}, compression_level=level,
+                chunk_points=4)
+    with h5py.File(tmp_path / "s.nc", "r") as f:
+        assert f["friction_coefficient"].compression_opts == level
+    with xr.open_dataset(tmp_path / "s.nc", engine="h5netcdf") as back:
+        assert_same(sweep(axes, {"normal_load": 1.0}, chunk_points=4), back.load())
+    with pytest.raises(InputError, match="compression_level"):
+        write_sweep(tmp_path / "t.nc", axes, {"normal_load": 1.0}, compression_level=10)
