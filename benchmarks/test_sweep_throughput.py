@@ -3,9 +3,10 @@ ratios to baselines timed in the same run (never asserted as a timing):
 
 - a 10^6-point in-memory sweep against a loop of single-point ``predict`` calls (target: under
   10 s, peak memory under 1 GiB);
-- ``tactile sweep`` of 10^7 points written to netCDF4, with the cores available against
-  ``--workers 1`` (target on 2 cores: at least 1.6x, the write included; peak memory under
-  1.5 GiB), each in a fresh process whose CPU time and peak resident memory are read from its
+- ``tactile sweep`` of 10^7 points written to netCDF4, with the cores available (worker
+  processes forked from the command's) against ``--workers 1`` (target on 2 cores: at least
+  1.6x, the write included; peak memory under 1.5 GiB, the workers' included), each in a fresh
+  process whose CPU time and peak resident memory, and its workers', are read from their
   resource usage;
 - ``variability``'s Monte Carlo sample set in one vectorised chain call against one call per
   drawn finger (the former evaluation).
@@ -112,6 +113,15 @@ def _cli_sweep(tmp_path, workers: int, *extra) -> dict:
     return {**res, "process_wall": total, "size": size}
 
 
+def _memory(run) -> int:
+    """Peak resident memory of the command: the process's, plus each forked worker's at the
+    largest worker's peak (an upper bound: the pages a worker shares with the process that
+    forked it are counted in each)."""
+    on = run["on"]
+    workers = on["count"] * run["worker_peak_rss"] if on["on"] == "forked processes" else 0
+    return run["peak_rss"] + workers
+
+
 def _record(benchmark, runs):
     best = min(runs, key=lambda r: r["wall"])
     if benchmark is not None:
@@ -119,17 +129,22 @@ def _record(benchmark, runs):
             wall_seconds=[r["wall"] for r in runs],
             process_seconds=[r["process_wall"] for r in runs],
             cpu_over_wall=best["cpu"] / best["wall"],
-            peak_rss_bytes=max(r["peak_rss"] for r in runs), file_bytes=best["size"])
+            peak_rss_bytes=max(_memory(r) for r in runs), file_bytes=best["size"])
     return {**best, "process_wall": min(r["process_wall"] for r in runs),
-            "peak_rss": max(r["peak_rss"] for r in runs)}
+            "peak_rss": max(r["peak_rss"] for r in runs),
+            "memory": max(_memory(r) for r in runs)}
 
 
 def _describe(best):
     on = best["on"]
+    workers = ""
+    if on["on"] == "forked processes":
+        workers = (f" (this process {best['peak_rss'] / 2**30:.2f}, each worker at most "
+                   f"{best['worker_peak_rss'] / 2**30:.2f})")
     return (f"{best['wall']:.2f} s with the write, on {on['count']} {on['on']}, CPU/wall "
             f"{best['cpu'] / best['wall']:.2f} (the workers' included); "
             f"{best['process_wall']:.2f} s for the whole process (start-up included); peak "
-            f"RSS {best['peak_rss'] / 2**30:.2f} GiB; file {best['size'] / 2**30:.2f} GiB")
+            f"RSS {best['memory'] / 2**30:.2f} GiB{workers}; file {best['size'] / 2**30:.2f} GiB")
 
 
 def _numpy_threads_reference(workers: int) -> float:
@@ -168,7 +183,7 @@ def test_cli_sweep_ten_million_points(benchmark, throughput, tmp_path):
 
     benchmark.pedantic(one_round, rounds=3, iterations=1)
     base, best = _record(None, one), _record(benchmark, many)
-    assert best["peak_rss"] < 1.5 * 2**30           # a bound on memory, not a timing
+    assert best["memory"] < 1.5 * 2**30             # a bound on memory, not a timing
     throughput["tactile sweep of 10^7 points, --workers 1 (baseline)"] = {
         "points_per_second": 1e7 / base["wall"], "target": _describe(base)}
     throughput[f"tactile sweep of 10^7 points, --workers {workers}"] = {

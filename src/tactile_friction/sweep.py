@@ -280,9 +280,9 @@ def _execution(task, bounds, *, workers, scheduler) -> str:
     threads share. Two threads running the chain on 200,000-point blocks ran 0.55-1.17x as
     fast as one, on the same machine where two processes ran 1.9-2.4x (docs/performance.md,
     2026-12-25): a numpy call on the chain's blocks of 16384 points takes a few microseconds,
-    and every one hands the lock over. A fork copies only the calling thread, and a thread holding a lock at that
-    moment would leave it held in the copy: with another Python thread in this process (a
-    caller's server, say) the blocks run on threads instead.
+    and every one hands the lock over. A fork copies only the calling thread, and a thread
+    holding a lock at that moment would leave it held in the copy: with another Python thread
+    in this process (a caller's server, say) the blocks run on threads instead.
     """
     if scheduler in ("synchronous", "single-threaded") or (
             scheduler in (None, "threads") and (workers == 1 or len(bounds) == 1)):
