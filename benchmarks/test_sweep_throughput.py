@@ -141,7 +141,8 @@ def _describe(best):
     if on["on"] == "forked processes":
         workers = (f" (this process {best['peak_rss'] / 2**30:.2f}, each worker at most "
                    f"{best['worker_peak_rss'] / 2**30:.2f})")
-    return (f"{best['wall']:.2f} s with the write, on {on['count']} {on['on']}, CPU/wall "
+    where = on["on"] if on["on"] == "this thread" else f"{on['count']} {on['on']}"
+    return (f"{best['wall']:.2f} s with the write, on {where}, CPU/wall "
             f"{best['cpu'] / best['wall']:.2f} (the workers' included); "
             f"{best['process_wall']:.2f} s for the whole process (start-up included); peak "
             f"RSS {best['memory'] / 2**30:.2f} GiB{workers}; file {best['size'] / 2**30:.2f} GiB")

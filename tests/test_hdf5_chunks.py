@@ -55,26 +55,36 @@ def test_stream_inflates_to_the_shuffled_bytes(name, level):
     assert planes.tobytes() == expected
     stream = deflate_planes(planes, level)
     assert zlib.decompress(stream) == expected           # the zlib wrapper and Adler-32 agree
-    assert len(stream) <= stream_bound(planes.shape)
+    # never more than the data and the framing (a stored block's 5 bytes a 64 KiB, headers)
+    assert len(stream) <= planes.size + 5 * (planes.size // 65535 + 1) + 64 * a.itemsize + 16
     assert (stream[0] * 256 + stream[1]) % 31 == 0 and stream[0] == 0x78   # RFC 1950 header
 
 
-def test_noise_planes_are_stored_and_the_rest_deflated():
+def test_noise_planes_are_stored_and_the_rest_deflated(monkeypatch):
+    import tactile_friction.hdf5_chunks as chunks
+
+    stored = []
+    put_stored = chunks._put_stored
+    monkeypatch.setattr(chunks, "_put_stored",
+                        lambda dest, at, data: stored.append(data.size) or
+                        put_stored(dest, at, data))
     a = RNG.random(200_000)
     planes = shuffle(a)
     stream = deflate_planes(planes)
-    # the planes of random mantissa bytes do not deflate: stored, with 5 bytes a block
+    # the planes of random mantissa bytes do not deflate: their rest is stored, 5 bytes a block
     noise = [p for p in planes if len(zlib.compress(p[:PROBE].tobytes(), 1)) >= KEEP * PROBE]
     assert len(noise) >= 5
-    stored = sum(p.size - PROBE for p in noise)
-    assert len(stream) > stored
+    assert stored == [a.size - PROBE] * len(noise)
+    assert zlib.decompress(stream) == planes.tobytes()
     # the whole is no larger than zlib's own deflate of the shuffled chunk, plus the framing
     assert len(stream) <= len(zlib.compress(planes.tobytes(), 1)) * 1.001 + 64
     # a field that deflates well stays deflated: far below its size
+    stored.clear()
     smooth = shuffle(np.full(200_000, 0.25))
     assert len(deflate_planes(smooth)) < 0.01 * smooth.size
     periodic = shuffle(np.tile(RNG.random(1000), 200))
     assert len(deflate_planes(periodic)) < 0.05 * periodic.size
+    assert stored == []
 
 
 def test_into_writes_at_the_offset_and_leaves_the_rest():

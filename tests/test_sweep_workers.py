@@ -1,6 +1,7 @@
 """Sweeps that scale out (workers, dask distributed) and are written block by block as netCDF4,
 and Monte Carlo sample sets evaluated in one vectorised call (issue: sweep throughput)."""
 
+import contextlib
 import json
 import math
 import os
@@ -287,8 +288,9 @@ def test_a_sweep_run_in_a_callers_process_leaves_its_allocator_settings_alone():
 
 
 #: run in a fresh interpreter (one thread, as the ``tactile`` executable): write the same grid
-#: on one worker and on two (forked processes), with a progress bar, then with a block that
-#: fails in a worker; print what each reports and whether the chunks' bytes agree
+#: on one worker and on two (forked processes, with a progress bar), then in a daemonic worker,
+#: with a store that fails here and with a block that fails in a worker; print what each
+#: reports and whether the chunks' and files' bytes agree
 _FORKED_RUN = """
 import json, multiprocessing, sys, threading
 import h5py, numpy as np
@@ -311,6 +313,35 @@ with h5py.File(folder + "/one.nc") as a, h5py.File(folder + "/two.nc") as b:
             same &= a[name].id.read_direct_chunk(info.chunk_offset) == \\
                 b[name].id.read_direct_chunk(info.chunk_offset)
 threads = threading.active_count()
+identical = open(folder + "/one.nc", "rb").read() == open(folder + "/two.nc", "rb").read()
+
+
+def in_a_daemonic_worker(_):         # a multiprocessing (or dask) worker may not have children
+    return sw.write_sweep(folder + "/daemon.nc", axes, workers=2, chunk_points=300)["workers"]
+
+
+with multiprocessing.get_context("fork").Pool(1) as pool:
+    daemonic = pool.map(in_a_daemonic_worker, [0])[0]
+
+# an error while this process stores the chunks: raised as it is, the workers stopped
+store, stored = sw._store, []
+
+
+def refusing(*args):
+    stored.append(1)
+    if len(stored) > 3:
+        raise OSError("the disk is full")
+    return store(*args)
+
+
+sw._store = refusing
+try:
+    sw.write_sweep(folder + "/full.nc", axes, workers=2, chunk_points=300)
+    full = None
+except OSError as exc:
+    full = str(exc)
+sw._store = store
+left_after_full = len(multiprocessing.active_children())
 original = sw._chunk
 
 def failing(axes, fixed, shape, start, stop, *rest):
@@ -325,8 +356,9 @@ try:
 except InputError as exc:
     error = str(exc)
 print(json.dumps({"one": one["workers"], "two": two["workers"], "same_bytes": bool(same),
-                  "chunks": chunks, "threads_after": threads, "error": error,
-                  "children_left": len(multiprocessing.active_children())}))
+                  "identical": identical, "chunks": chunks, "threads_after": threads,
+                  "daemonic": daemonic, "full": full, "left_after_full": left_after_full,
+                  "error": error, "children_left": len(multiprocessing.active_children())}))
 """
 
 
@@ -340,8 +372,10 @@ def test_a_files_blocks_run_on_forked_workers_and_give_the_same_bytes(tmp_path):
     assert got["two"] == {"count": 2, "on": "forked processes"}     # a progress bar included
     # 7 x 9 x 40 points in blocks of 7 x 40 (the 9 spacings in runs of 7 and 2): 14 blocks,
     # each a chunk of the 16 result fields, validity_flags and valid
-    assert got["chunks"] == 14 * 18 and got["same_bytes"]
+    assert got["chunks"] == 14 * 18 and got["same_bytes"] and got["identical"]
     assert got["threads_after"] == 1            # the bar started no monitor thread
+    assert got["daemonic"] == {"count": 2, "on": "threads"}
+    assert got["full"] == "the disk is full" and got["left_after_full"] == 0
     # the blocks start at 360 k and 360 k + 280: the first refused is raised here, in order
     assert got["error"] == "block at 1000 refused"
     assert got["children_left"] == 0
@@ -378,3 +412,46 @@ def test_higher_deflate_levels_write_the_same_values(tmp_path, level):
         assert_same(sweep(axes, {"normal_load": 1.0}, chunk_points=4), back.load())
     with pytest.raises(InputError, match="compression_level"):
         write_sweep(tmp_path / "t.nc", axes, {"normal_load": 1.0}, compression_level=10)
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="workers are forked on Linux")
+def test_forked_workers_end_with_the_process_that_forked_them(tmp_path):
+    """Killed with SIGKILL mid-sweep (as the OOM killer or ``kill -9`` would), the sweep's
+    process leaves no worker behind holding its memory and its output streams."""
+    import signal
+    import time
+
+    code = ("import numpy as np, sys; from tactile_friction.sweep import write_sweep; "
+            "write_sweep(sys.argv[1], {'tip_radius': np.geomspace(1e-6, 2e-5, 100), "
+            "'spacing': np.geomspace(1e-5, 3e-4, 100), 'normal_load': np.linspace(0.5, 2, "
+            "2000)}, workers=2)")
+    proc = subprocess.Popen([sys.executable, "-c", code, str(tmp_path / "s.nc")])
+    children_file = f"/proc/{proc.pid}/task/{proc.pid}/children"
+    workers = []
+    try:
+        deadline = time.monotonic() + 60
+        while len(workers) < 2 and time.monotonic() < deadline and proc.poll() is None:
+            time.sleep(0.02)
+            try:
+                with open(children_file) as f:
+                    workers = [int(p) for p in f.read().split()]
+            except FileNotFoundError:
+                pytest.skip("this kernel does not list a process's children in /proc")
+        assert len(workers) == 2, "the sweep never forked its two workers"
+        time.sleep(0.3)                         # the workers are evaluating blocks
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait(10)
+        deadline = time.monotonic() + 10
+        alive = workers
+        while alive and time.monotonic() < deadline:
+            time.sleep(0.05)
+            alive = [p for p in workers if os.path.exists(f"/proc/{p}")
+                     and open(f"/proc/{p}/stat").read().split()[2] != "Z"]
+        assert alive == []
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        for p in workers:                       # never leave one behind, even on a failure
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(p, signal.SIGKILL)

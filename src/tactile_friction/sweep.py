@@ -69,9 +69,9 @@ ENCODINGS = ("float64", "float32")
 _BAND = ("friction_coefficient_p05", "friction_coefficient_median", "friction_coefficient_p95")
 #: largest block (an HDF5 chunk stays below its 4 GiB limit)
 _MAX_BLOCK = 1 << 27
-#: blocks in flight per worker thread: a finished block waits for the writes of those before
-#: it (it holds its compressed chunks, about 80 B per point), so that workers keep computing
-#: while the main thread writes
+#: blocks in flight per worker: a finished block waits for the writes of those before it (it
+#: holds its encoded chunks, at most ``ChunkEncoder.bound``, about 80 B per point in use), so
+#: that workers keep computing while this process writes
 _WINDOW = 2
 _SCHEDULERS = ("threads", "processes", "synchronous", "single-threaded")
 
@@ -282,7 +282,8 @@ def _execution(task, bounds, *, workers, scheduler) -> str:
     2026-12-25): a numpy call on the chain's blocks of 16384 points takes a few microseconds,
     and every one hands the lock over. A fork copies only the calling thread, and a thread
     holding a lock at that moment would leave it held in the copy: with another Python thread
-    in this process (a caller's server, say) the blocks run on threads instead.
+    in this process (a caller's server, say) the blocks run on threads instead, as they do in
+    a daemonic process (a ``multiprocessing`` or dask worker), which may not have children.
     """
     if scheduler in ("synchronous", "single-threaded") or (
             scheduler in (None, "threads") and (workers == 1 or len(bounds) == 1)):
@@ -291,18 +292,18 @@ def _execution(task, bounds, *, workers, scheduler) -> str:
 
     if scheduler is None and task.encoder is not None and sys.platform.startswith("linux") \
             and "fork" in multiprocessing.get_all_start_methods() \
-            and threading.active_count() == 1:
+            and threading.active_count() == 1 and not multiprocessing.current_process().daemon:
         return "forked processes"
     if scheduler in (None, "threads"):
         return "threads"
     return "processes" if scheduler == "processes" else "distributed"
 
 
-def _run(task, bounds, *, workers, scheduler):
-    """Evaluate every block; yields (start, stop, result) in the order of ``bounds``."""
+def _run(task, bounds, *, workers, scheduler, where):
+    """Evaluate every block where :func:`_execution` said (``where``); yields (start, stop,
+    result) in the order of ``bounds``."""
     import multiprocessing
 
-    where = _execution(task, bounds, workers=workers, scheduler=scheduler)
     if where == "this thread":
         for s, e in bounds:
             yield task(s, e)
@@ -330,15 +331,27 @@ def _run(task, bounds, *, workers, scheduler):
                              bounds, 2 * threads)
 
 
-#: in a forked worker: its task and the shared slots its blocks' chunks are copied into
+#: in a forked worker: its task and the shared slots its blocks' chunks are encoded into
 _FORKED: tuple | None = None
+#: Linux's prctl option that signals a process when its parent ends (linux/prctl.h)
+_PR_SET_PDEATHSIG = 1
 
 
-def _adopt(task, slots):
+def _adopt(task, slots, parent):
     """Initializer of a forked worker: the task and slots (inherited with the fork, never
-    pickled), and Ctrl-C left to the parent, which stops the pool."""
+    pickled); Ctrl-C left to the parent, which stops the pool; and the worker killed when
+    the parent ends, however it ends (SIGTERM, SIGKILL, the OOM killer), so that no worker
+    outlives it holding its memory and its output streams (``PR_SET_PDEATHSIG``)."""
+    import ctypes
+
     global _FORKED
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    except (OSError, AttributeError):    # pragma: no cover - not glibc: no parent-death signal
+        pass
+    if os.getppid() != parent:          # the parent ended before the signal was asked for
+        os._exit(1)
     _FORKED = (task, slots)
 
 
@@ -361,21 +374,29 @@ def _run_forked(task, bounds, workers):
     the slot that was yielded is released then.
     """
     import concurrent.futures as cf
+    import gc
     import multiprocessing
 
+    workers = min(workers, len(bounds))
     window = _WINDOW * workers
     slots = [mmap.mmap(-1, task.encoder.bound()) for _ in range(window)]
     order = itertools.count()
     try:
         pool = cf.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"),
-                                      initializer=_adopt, initargs=(task, slots))
+                                      initializer=_adopt, initargs=(task, slots, os.getpid()))
         with pool:
             with warnings.catch_warnings():
                 # Python 3.12+ warns of a fork in a process with more than one OS thread,
                 # native ones (OpenBLAS's pool) included; this process has no other Python
                 # thread (_execution), and the workers run numpy ufuncs and deflate only
                 warnings.filterwarnings("ignore", r".*multi-threaded.*fork", DeprecationWarning)
-                pool.submit(int).result()       # the workers are forked now, all at once
+                # the objects of this process are out of the workers' garbage collection: a
+                # caller's unreachable h5py object is never finalised (its file flushed) there
+                gc.freeze()
+                try:
+                    pool.submit(int).result()       # the workers are forked now, all at once
+                finally:
+                    gc.unfreeze()
             results = _in_order(lambda s, e: pool.submit(_forked_block, next(order) % window,
                                                          s, e), bounds, window)
             with contextlib.closing(results):
@@ -387,7 +408,8 @@ def _run_forked(task, bounds, workers):
                         view.release()
     finally:
         for slot in slots:
-            slot.close()
+            with contextlib.suppress(BufferError):  # a view still held: freed with it
+                slot.close()
 
 
 def _chunk(axes, fixed, shape, start, stop, law, finger, samples, seed, defaults,
@@ -565,14 +587,16 @@ class _Plan:
     def coordinate_attrs(self, name):
         return {"units": SWEEPABLE[name]} if SWEEPABLE[name] else {}
 
-    def results(self, progress=False):
-        """(start, stop, result) of every block, in order, with an optional progress bar."""
+    def results(self, progress=False, where=None):
+        """(start, stop, result) of every block, in order, with an optional progress bar; run
+        where :meth:`execution` says (``where``, if it was asked already)."""
         from tqdm import tqdm
 
         class Bar(tqdm):
             monitor_interval = 0        # no monitor thread: forked workers need this thread alone
 
-        results = _run(self.task, self.bounds, workers=self.workers, scheduler=self.scheduler)
+        results = _run(self.task, self.bounds, workers=self.workers, scheduler=self.scheduler,
+                       where=self.execution() if where is None else where)
         with Bar(total=len(self.bounds), desc="tactile sweep", unit="chunk",
                  disable=not progress) as bar, contextlib.closing(results):
             for r in results:
@@ -704,9 +728,10 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
     -----
     With the default scheduler and more than one worker, on Linux, the blocks run on worker
     processes forked from this one (threads share one interpreter lock, which the chain's
-    many short numpy calls hand over at every call); each worker copies a block's encoded
-    chunks into shared memory and this process stores them. Where this process runs other
-    Python threads, or elsewhere than Linux, the blocks run on threads. The file's values do
+    many short numpy calls hand over at every call); each worker encodes a block's chunks
+    into shared memory and this process stores them from there. Where this process runs other
+    Python threads, is itself a daemonic worker, or runs elsewhere than Linux, the blocks run
+    on threads. The file's values do
     not depend on it, nor do its bytes.
     """
     import h5netcdf
@@ -726,50 +751,57 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
     plan.task.encoder = ChunkEncoder(dtypes, math.prod(plan.block), compression_level)
     dims = tuple(plan.axes)
     valid_points, lo, hi = 0, math.inf, -math.inf
-    mode = "w"
-    if os.path.isfile(path) and os.path.getsize(path) == 0:
-        # an empty placeholder (fileio.atomic_path's temporary) is created afresh, not
-        # truncated: ext4 writes a truncated file back on close (auto_da_alloc), 0.3 s a GiB
-        os.unlink(path)
-        mode = "w-"
+    # an empty placeholder (fileio.atomic_path's temporary) is created afresh, not truncated:
+    # ext4 writes a truncated file back on close (auto_da_alloc), 0.3 s a GiB
+    afresh = os.path.isfile(path) and os.path.getsize(path) == 0
     where = plan.execution()
-    results = plan.results(progress)
-    # the workers start (and the first block comes) before the file is opened: a forked
-    # worker inherits no open HDF5 file
-    first = [next(results)]
-    with contextlib.closing(results), h5netcdf.File(path, mode) as f:
-        f.dimensions = dict(zip(dims, plan.shape, strict=True))
-        for k, v in plan.axes.items():
-            if k == "skin":
-                import h5py
+    results = plan.results(progress, where)
+    with contextlib.closing(results):
+        # the workers start (and the first block comes) before the file is opened: a forked
+        # worker inherits no open HDF5 file
+        first = [next(results)]
+        if afresh:
+            os.unlink(path)
+        with h5netcdf.File(path, "w-" if afresh else "w") as f:
+            f.dimensions = dict(zip(dims, plan.shape, strict=True))
+            for k, v in plan.axes.items():
+                if k == "skin":
+                    import h5py
 
-                var = f.create_variable(k, (k,), dtype=h5py.string_dtype(),
-                                        data=np.array([str(x) for x in v], dtype=object))
-            else:
-                var = f.create_variable(k, (k,), data=v)
-            var.attrs.update(plan.coordinate_attrs(k))
-        datasets = {}
-        for k in plan.names:
-            var = f.create_variable(k, dims, dtype=dtypes[k], chunks=plan.block,
-                                    compression="gzip", compression_opts=compression_level,
-                                    shuffle=True)
-            var.attrs.update(plan.variable_attrs(k))
-            datasets[k] = var._h5ds.id          # the h5py dataset: direct chunk writes
-        written = {**plan.attrs, **(attrs or {})}
-        f.attrs.update(written)
-        for start, _, (chunks, layout, stats) in itertools.chain(first, results):
-            offset = tuple(int(i) for i in np.unravel_index(start, plan.shape))
-            with memoryview(chunks) as view:
-                for k, (at, length) in layout.items():
-                    datasets[k].write_direct_chunk(offset, view[at:at + length])
-            valid_points += stats[0]
-            lo, hi = min(lo, stats[1]), max(hi, stats[2])
+                    var = f.create_variable(k, (k,), dtype=h5py.string_dtype(),
+                                            data=np.array([str(x) for x in v], dtype=object))
+                else:
+                    var = f.create_variable(k, (k,), data=v)
+                var.attrs.update(plan.coordinate_attrs(k))
+            datasets = {}
+            for k in plan.names:
+                var = f.create_variable(k, dims, dtype=dtypes[k], chunks=plan.block,
+                                        compression="gzip", compression_opts=compression_level,
+                                        shuffle=True)
+                var.attrs.update(plan.variable_attrs(k))
+                datasets[k] = var._h5ds.id          # the h5py dataset: direct chunk writes
+            written = {**plan.attrs, **(attrs or {})}
+            f.attrs.update(written)
+            for start, _, (chunks, layout, stats) in itertools.chain(first, results):
+                offset = tuple(int(i) for i in np.unravel_index(start, plan.shape))
+                _store(datasets, offset, chunks, layout)
+                valid_points += stats[0]
+                lo, hi = min(lo, stats[1]), max(hi, stats[2])
     return {"points": math.prod(plan.shape), "valid_points": valid_points,
             "dimensions": dict(zip(dims, plan.shape, strict=True)),
             "friction_coefficient_min": lo if valid_points and math.isfinite(lo) else None,
             "friction_coefficient_max": hi if valid_points and math.isfinite(hi) else None,
             "attrs": written,
-            "workers": {"count": 1 if where == "this thread" else plan.workers, "on": where}}
+            "workers": {"count": {"this thread": 1, "distributed": None}.get(
+                where, min(plan.workers, len(plan.bounds))), "on": where}}
+
+
+def _store(datasets: dict, offset: tuple, chunks, layout: dict) -> None:
+    """Write a block's encoded chunks (``layout``: name -> (offset, length) in ``chunks``) at
+    the chunk ``offset`` of each h5py dataset (HDF5 direct chunk writes)."""
+    with memoryview(chunks) as view:
+        for name, (at, length) in layout.items():
+            datasets[name].write_direct_chunk(offset, view[at:at + length])
 
 
 def _geometric(values) -> bool:

@@ -108,7 +108,8 @@ JSON_KEYS = {
     "simulate": "`output`, `truth`, `samples`, `strokes`, `sample_rate`, `duration`.",
     "fit": "`laws` (each `name`, `parameters` {value, standard_error, unit}, `rmse`, "
            "`loo_mean_abs_relative_error`, ...), `best`, `data`, `options`, `output`.",
-    "sweep": "`output`, `points`, `valid_points`, `dimensions`, `written`, `calibration`.",
+    "sweep": "`output`, `points`, `valid_points`, `dimensions`, `written`, `calibration`, "
+             "`workers` (`count` and `on`: where the blocks ran).",
     "design": "`designs` (each `tip_radius`, `spacing`, `asperity_height`, `saddle_height`, "
               "`friction_coefficient`, `probability_in_target`, `band`, `by_skin`, ...).",
     "variability": "`friction_coefficient_median`, `friction_coefficient_p05`, "

@@ -554,8 +554,8 @@ def run_sweep(args) -> int:
         emit_json(payload, args.argv)
         return 0
     workers = summary["workers"]
-    where = workers["on"] if workers["on"] == "this thread" else \
-        f"{workers['count']} {workers['on']}"
+    where = {"this thread": "this thread", "distributed": "a dask distributed cluster"}.get(
+        workers["on"], f"{workers['count']} {workers['on']}")
     _say(f"tactile sweep: {points} points ({valid} valid) over "
          f"{', '.join(f'{d} ({n})' for d, n in sizes.items())} -> {', '.join(written)} "
          f"(on {where})")
