@@ -428,8 +428,8 @@ def evaluate_limits(inputs=None, **quantities) -> np.ndarray:
     numpy.ndarray
         int64 bit mask broadcast over the inputs and quantities (0-d for scalars).
     """
-    plan = _applicable(frozenset(quantities))
-    bits = _scalar_limits(_compiled_plan(plan), inputs, quantities)
+    plan, compiled = _plans(frozenset(quantities))
+    bits = _scalar_limits(compiled, inputs, quantities)
     if bits is not None:        # plain numbers: one float comparison per limit
         return np.array(bits, dtype=np.int64)
     return _combine(*_limit_hits(plan, inputs, quantities))
@@ -458,8 +458,8 @@ def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
                         f"{type(flags).__name__}")
     if not flags.flags.writeable:
         raise ValueError("add_limits: flags is read-only (the bits are OR-ed into it)")
-    plan = _applicable(frozenset(quantities))
-    hits = None if inputs else _block_hits(_compiled_plan(plan), quantities, flags.shape)
+    plan, compiled = _plans(frozenset(quantities))
+    hits = None if inputs else _block_hits(compiled, quantities, flags.shape)
     if hits is not None:        # arrays of the flags' shape (a chain's block) and numbers
         shape = flags.shape
     else:
@@ -475,11 +475,19 @@ def add_limits(flags: np.ndarray, inputs=None, **quantities) -> np.ndarray:
 
 
 @functools.lru_cache(maxsize=64)
+def _plans(names: frozenset) -> tuple[tuple, tuple]:
+    """The limits that apply to quantities of these names (:func:`_applicable`) and their
+    :func:`_compiled_plan`, found once per set of names (a set of strings hashes faster than
+    the limits themselves: a scalar call looks them up once)."""
+    plan = _applicable(names)
+    return plan, _compiled_plan(plan)
+
+
 def _compiled_plan(plan: tuple) -> tuple:
     """``plan`` (limits of :data:`LIMITS`) as (bit, argument, reference or None, value,
     comparison on numbers, the same as a ufunc, the reduction whose extreme decides) tuples
-    (the comparison None for ``outside``), made once per plan, for :func:`_scalar_limits`
-    and :func:`_block_hits`."""
+    (the comparison None for ``outside``), made once per set of names (:func:`_plans`), for
+    :func:`_scalar_limits` and :func:`_block_hits`."""
     return tuple((lim.bit, lim.argument, lim.reference or None, lim.value,
                   _SCALAR_COMPARISONS.get(lim.comparison), COMPARISONS[lim.comparison],
                   np.fmax if lim.comparison in (">", ">=") else np.fmin)
@@ -546,10 +554,10 @@ def _limit_hits(plan: tuple, inputs, quantities: dict) -> tuple:
     return broadcast_shape(shapes), hits
 
 
-@functools.lru_cache(maxsize=64)
 def _applicable(names: frozenset) -> tuple:
     """The limits of :data:`LIMITS` that apply to quantities of these names (their argument,
-    and their reference if they have one, among them), in table order; found once per set."""
+    and their reference if they have one, among them), in table order (:func:`_plans` keeps
+    them per set of names)."""
     unknown = [name for name in names if name not in LIMIT_QUANTITIES]
     if unknown:
         raise TypeError(f"evaluate_limits got quantities no limit tests: "
