@@ -9,9 +9,10 @@ filters.
 
 The low bytes of a float64 mantissa are noise to deflate: on a block of the friction
 coefficient, each of the four lowest byte planes deflates to 1.00 of its size, the fifth to
-0.96, and they take about 70% of deflate's time (docs/performance.md). :func:`deflate_planes`
-therefore deflates each byte plane only where its first :data:`PROBE` bytes deflate to less
-than :data:`KEEP` of their size, and stores the rest of the plane as it is otherwise, in the
+0.96, and they took 2.3 of the 3.2 ms that deflating the eight planes one by one took
+(docs/performance.md). :func:`deflate_planes_into` therefore deflates each byte plane only
+where its first :data:`PROBE` bytes deflate to less than :data:`KEEP` of their size, and
+stores the rest of the plane as it is otherwise, in the
 deflate format's stored blocks (RFC 1951, section 3.2.4: 5 bytes of header a 64 KiB block,
 what zlib's level 0 writes). The stream is one zlib stream all the same, with the Adler-32
 checksum of the whole shuffled chunk: any inflate reads it, and it decodes to the same bytes

@@ -731,8 +731,7 @@ def write_sweep(path, axes: dict, fixed: dict | None = None, *, encoding: str = 
     many short numpy calls hand over at every call); each worker encodes a block's chunks
     into shared memory and this process stores them from there. Where this process runs other
     Python threads, is itself a daemonic worker, or runs elsewhere than Linux, the blocks run
-    on threads. The file's values do
-    not depend on it, nor do its bytes.
+    on threads. The file's values do not depend on it, nor do its bytes.
     """
     import h5netcdf
 
