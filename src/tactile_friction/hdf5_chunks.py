@@ -11,14 +11,14 @@ The low bytes of a float64 mantissa are noise to deflate: on a block of the fric
 coefficient, each of the four lowest byte planes deflates to 1.00 of its size, the fifth to
 0.96, and they took 2.3 of the 3.2 ms that deflating the eight planes one by one took
 (docs/performance.md). :func:`deflate_planes_into` therefore deflates each byte plane only
-where its first :data:`PROBE` bytes deflate to less than :data:`KEEP` of their size, and
-stores the rest of the plane as it is otherwise, in the
-deflate format's stored blocks (RFC 1951, section 3.2.4: 5 bytes of header a 64 KiB block,
-what zlib's level 0 writes). The stream is one zlib stream all the same, with the Adler-32
-checksum of the whole shuffled chunk: any inflate reads it, and it decodes to the same bytes
-as the deflate of the whole chunk. On the sweep of the benchmark the file is 0.96 of the size
-the whole-chunk deflate gave (which spent bytes on Huffman codes for noise), and a block's
-encoding took 0.54-0.67 of the time (four blocks of 200,000 points, 2026-12-25).
+where its first :data:`PROBE` bytes deflate to less than :data:`KEEP` of their size, and stores
+the rest of the plane as it is otherwise, in the deflate format's stored blocks (RFC 1951,
+section 3.2.4: 5 bytes of header a 64 KiB block, what zlib's level 0 writes). The stream is one
+zlib stream all the same, with the Adler-32 checksum of the whole shuffled chunk: any inflate
+reads it, and it decodes to the same bytes as the deflate of the whole chunk. On the sweep of
+the benchmark the file is 0.96 of the size the whole-chunk deflate gave (which spent bytes on
+Huffman codes for noise), and a block's encoding took 0.54-0.67 of the time (four blocks of
+200,000 points, 2026-12-25).
 
 Levels 1 to 3 use ISA-L's deflate (``isal``), 4 to 9 the standard library's (ISA-L has no
 higher level).

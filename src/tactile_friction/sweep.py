@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import functools
 import itertools
 import math
 import mmap
@@ -357,10 +358,10 @@ def _adopt(task, slots, parent):
 
 def _forked_block(index, start, stop):
     """In a forked worker: the block [start, stop) evaluated, and its chunks encoded into
-    shared slot ``index``; returns (start, stop, (index, layout, stats))."""
+    shared slot ``index``; returns (start, stop, (layout, stats))."""
     task, slots = _FORKED
     start, stop, (_, layout, stats) = task(start, stop, into=slots[index])
-    return start, stop, (index, layout, stats)
+    return start, stop, (layout, stats)
 
 
 def _run_forked(task, bounds, workers):
@@ -380,7 +381,7 @@ def _run_forked(task, bounds, workers):
     workers = min(workers, len(bounds))
     window = _WINDOW * workers
     slots = [mmap.mmap(-1, task.encoder.bound()) for _ in range(window)]
-    order = itertools.count()
+    order = itertools.count()           # block k of bounds is the k-th submitted and yielded
     try:
         pool = cf.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"),
                                       initializer=_adopt, initargs=(task, slots, os.getpid()))
@@ -400,8 +401,8 @@ def _run_forked(task, bounds, workers):
             results = _in_order(lambda s, e: pool.submit(_forked_block, next(order) % window,
                                                          s, e), bounds, window)
             with contextlib.closing(results):
-                for start, stop, (index, layout, stats) in results:
-                    view = memoryview(slots[index])
+                for k, (start, stop, (layout, stats)) in enumerate(results):
+                    view = memoryview(slots[k % window])
                     try:
                         yield start, stop, (view, layout, stats)
                     finally:
@@ -566,6 +567,15 @@ def _countersurface(modulus):
     return float(as_si(modulus, "countersurface_modulus", "Pa"))
 
 
+@functools.cache
+def _progress_bar():
+    """tqdm without its monitor thread (which never ends): forked workers need this process
+    to have no thread but the calling one."""
+    from tqdm import tqdm
+
+    return type("SweepBar", (tqdm,), {"monitor_interval": 0})
+
+
 @dataclasses.dataclass
 class _Plan:
     task: _Task
@@ -590,15 +600,10 @@ class _Plan:
     def results(self, progress=False, where=None):
         """(start, stop, result) of every block, in order, with an optional progress bar; run
         where :meth:`execution` says (``where``, if it was asked already)."""
-        from tqdm import tqdm
-
-        class Bar(tqdm):
-            monitor_interval = 0        # no monitor thread: forked workers need this thread alone
-
         results = _run(self.task, self.bounds, workers=self.workers, scheduler=self.scheduler,
                        where=self.execution() if where is None else where)
-        with Bar(total=len(self.bounds), desc="tactile sweep", unit="chunk",
-                 disable=not progress) as bar, contextlib.closing(results):
+        with _progress_bar()(total=len(self.bounds), desc="tactile sweep", unit="chunk",
+                             disable=not progress) as bar, contextlib.closing(results):
             for r in results:
                 yield r
                 bar.update()
